@@ -16,7 +16,18 @@ commands:
                (PNG at 300 dpi) and a contact sheet <out>/figures/index.pdf with captions and sizes
   recordings   write every registered rerun recording as <out>/recordings/<name>.rrd
   list         list the registered figures and recordings with their captions
+  preflight    read every exported figure PDF back and print the print checks, worst first: text
+               >= 6 pt, strokes >= 0.25 pt, fonts embedded and not Type 3, page = named size, nothing
+               outside the page (--strict: exit 1 if any figure fails)
+  print        typeset the print edition from the executed notebooks: <out>/print/article_kit.pdf and
+               one <out>/print/<article>.pdf per article (needs the figures exported first)
+  play GAME    play a game of the collection: connect4, tictactoe (terminal) or platformer (a window);
+               `python -m article_kit play GAME --help` lists its options
 """
+
+#: The games of ``play``: name -> module with ``main(argv) -> int``.
+GAMES = {"connect4": "article_kit.mcts.play", "tictactoe": "article_kit.mcts.play",
+         "platformer": "article_kit.platformer.play"}
 
 
 def _table(rows: list[export.Written]) -> str:
@@ -32,15 +43,32 @@ def _table(rows: list[export.Written]) -> str:
     return "\n".join(lines)
 
 
+def play(argv: list[str]) -> int:
+    """``play GAME [options]``: hand the options to the game's own command line."""
+    import importlib
+
+    if not argv or argv[0] not in GAMES:
+        got = argv[0] if argv else "nothing"
+        print(f"python -m article_kit play: error: say which game: {', '.join(GAMES)} (got {got})",
+              file=sys.stderr)
+        return 2
+    return importlib.import_module(GAMES[argv[0]]).main(argv)
+
+
 def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if argv and argv[0] == "play":
+        return play(argv[1:])
     parser = argparse.ArgumentParser(prog="python -m article_kit", description=DESCRIPTION,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("command", choices=["figures", "recordings", "list"], help="what to do (see above)")
+    parser.add_argument("command", choices=["figures", "recordings", "list", "preflight", "print"],
+                        help="what to do (see above)")
     parser.add_argument("--article", metavar="NAME",
                         help=f"only this article; one of: {', '.join(ARTICLES)} (default: all)")
     parser.add_argument("--out", metavar="DIR", type=Path, default=paths.BUILD,
                         help="output folder (default: build/ in the repository)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--strict", action="store_true", help="preflight: exit 1 if any figure fails")
     args = parser.parse_args(argv)
     try:
         if args.article:
@@ -52,6 +80,16 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"recording  {r.article}/{r.name}: {r.caption}")
             return 0
         out = args.out.resolve()
+        if args.command == "preflight":
+            results = export.preflight(out, args.article)
+            print(export.preflight_table(results))
+            return 1 if args.strict and not all(r.ok for r in results) else 0
+        if args.command == "print":
+            from article_kit import print_edition
+
+            for path in print_edition.build(out, args.article):
+                print(paths.relative(path))
+            return 0
         if args.command == "figures":
             rows = export.export_figures(out, args.article, progress=not args.no_progress)
         else:

@@ -34,3 +34,13 @@ def test_saved_executed_in_order_without_errors(name):
     text = json.dumps(nb)
     assert "/work/" not in text and "/home/" not in text and "/root/" not in text, f"{name} shows an absolute path"
     assert "image/svg+xml" not in text, f"{name} has an inline SVG output (nbval compares it byte for byte)"
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_saved_without_live_widget_state(name):
+    """A saved widget is an empty box without its kernel: ``make notebooks`` strips them (article_kit.nbtools)."""
+    nb = json.loads((NOTEBOOKS / name).read_text(encoding="utf-8"))
+    assert "widgets" not in nb.get("metadata", {}), f"{name} saved widget state"
+    views = [i for i, c in enumerate(nb["cells"]) for o in c.get("outputs", [])
+             if "application/vnd.jupyter.widget-view+json" in o.get("data", {})]
+    assert not views, f"{name}: cells {views} saved a live widget; run python -m article_kit.nbtools on it"

@@ -1,0 +1,188 @@
+"""Knobs a reader can turn: a live control panel that also reads well when nothing is running.
+
+A :class:`Panel` joins a drawing function to named ipywidgets controls::
+
+    panel = Panel(draw_run, {"sigma_a": FloatSlider(0.2, min=0.01, max=2)}, title="Q against R",
+                  alt="estimate, GPS and truth over time")
+    panel                      # last line of a cell: the live widget, or a static picture of it
+    panel.set(sigma_a=1.0)     # what a test does: redraw now and return draw's result
+
+``draw(**panel.values)`` returns a matplotlib Figure, an object with ``_repr_html_`` (a table), or a list
+of those. In a running kernel the widget redraws on every change. The output a notebook saves holds,
+besides the widget, ``text/html`` and ``image/png`` pictures of the current result, so GitHub, the book
+and a notebook opened without a kernel show the default output instead of an empty box
+(``python -m article_kit.nbtools`` strips the live widget's state from saved notebooks).
+"""
+from __future__ import annotations
+
+import base64
+import html
+import io
+import time
+from collections.abc import Callable, Mapping
+from typing import Any
+
+from matplotlib.figure import Figure
+
+from article_kit.errors import InputError
+
+#: Device pixels per inch of a panel's figures in the static picture.
+STATIC_DPI = 200
+
+
+def _figure_png(fig: Figure) -> bytes:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=STATIC_DPI, metadata={"Software": "article_kit"})
+    return buf.getvalue()
+
+
+def _items(result: Any) -> list[Any]:
+    return list(result) if isinstance(result, (list, tuple)) else [result]
+
+
+class Panel:
+    """A drawing function with named controls; see the module docstring.
+
+    Attributes:
+        draw: the function called as ``draw(**values)``.
+        controls: the widgets by keyword name, in display order.
+        title: a heading shown above the controls.
+        alt: what the drawn figures show, for the static picture's alt text.
+        result: what the last redraw returned.
+        seconds: how long the last redraw took (wall clock; never printed into a saved notebook).
+    """
+
+    def __init__(self, draw: Callable[..., Any], controls: Mapping[str, Any], *, title: str = "",
+                 alt: str = "") -> None:
+        if not controls:
+            raise InputError("a panel needs at least one control", field="controls", value=controls)
+        self.draw = draw
+        self.controls = dict(controls)
+        self.title = title
+        self.alt = alt or title
+        self.result: Any = None
+        self.seconds = 0.0
+        self._widget: Any = None
+        self._output: Any = None
+        for name, control in self.controls.items():
+            if not hasattr(control, "value"):
+                raise InputError("every control must be a widget with a value", field=name,
+                                 value=type(control).__name__)
+            if not getattr(control, "description", "x"):
+                control.description = name
+            if hasattr(control, "continuous_update"):
+                control.continuous_update = False
+            control.observe(self._changed, names="value")
+        self._redraw()
+
+    @property
+    def values(self) -> dict[str, Any]:
+        """The current value of every control, by keyword name."""
+        return {name: control.value for name, control in self.controls.items()}
+
+    def set(self, **values: Any) -> Any:
+        """Set controls by name, redraw once, and return the result (as a reader's changes would)."""
+        unknown = sorted(set(values) - set(self.controls))
+        if unknown:
+            raise InputError(f"no such control; the panel has: {', '.join(self.controls)}",
+                             field="control", value=unknown[0])
+        for name, value in values.items():
+            _check_value(name, self.controls[name], value)
+        for name, value in values.items():
+            control = self.controls[name]
+            control.unobserve(self._changed, names="value")
+            try:
+                control.value = value
+            finally:
+                control.observe(self._changed, names="value")
+        return self._redraw()
+
+    def _changed(self, change: Any) -> None:
+        self._redraw()
+
+    def _redraw(self) -> Any:
+        start = time.perf_counter()
+        self.result = self.draw(**self.values)
+        self.seconds = time.perf_counter() - start
+        if self._output is not None:
+            from IPython.display import display
+
+            self._output.clear_output(wait=True)
+            with self._output:
+                for item in _items(self.result):
+                    display(item)
+        return self.result
+
+    @property
+    def widget(self) -> Any:
+        """The ipywidgets box: title, controls, and an output area that the drawings go to."""
+        if self._widget is None:
+            import ipywidgets as w
+            from IPython.display import display
+
+            self._output = w.Output()
+            with self._output:
+                for item in _items(self.result):
+                    display(item)
+            heading = [w.HTML(f"<b>{html.escape(self.title)}</b>")] if self.title else []
+            self._widget = w.VBox(heading + [w.VBox(list(self.controls.values())), self._output])
+        return self._widget
+
+    def static_html(self) -> str:
+        """The current result as HTML: each figure a PNG with alt text, each table its own HTML."""
+        parts = [f'<div class="ak-panel" style="border-left:3px solid #0072B2;padding-left:8px">']
+        if self.title:
+            parts.append(f"<p><strong>{html.escape(self.title)}</strong> "
+                         f"<em>(live controls when the notebook runs)</em></p>")
+        settings = ", ".join(f"{name} = {_shown(v)}" for name, v in self.values.items())
+        parts.append(f'<p style="font-size:0.85em">Settings shown: {html.escape(settings)}</p>')
+        for item in _items(self.result):
+            if isinstance(item, Figure):
+                b64 = base64.b64encode(_figure_png(item)).decode("ascii")
+                width = round(float(item.get_size_inches()[0]) * 120)
+                parts.append(f'<img src="data:image/png;base64,{b64}" alt="{html.escape(self.alt, quote=True)}" '
+                             f'style="width:{width}px;max-width:100%;height:auto">')
+            elif hasattr(item, "_repr_html_"):
+                parts.append(item._repr_html_())
+            else:
+                parts.append(f"<pre>{html.escape(str(item))}</pre>")
+        parts.append("</div>")
+        return "".join(parts)
+
+    def _repr_mimebundle_(self, include: Any = None, exclude: Any = None) -> dict[str, Any]:
+        data: dict[str, Any] = {"text/html": self.static_html(),
+                                "text/plain": f"Panel: {self.title} ({', '.join(self.controls)})"}
+        figures = [item for item in _items(self.result) if isinstance(item, Figure)]
+        if figures:
+            data["image/png"] = base64.b64encode(_figure_png(figures[0])).decode("ascii")
+        if _live_kernel():
+            live = self.widget._repr_mimebundle_()
+            data["application/vnd.jupyter.widget-view+json"] = live["application/vnd.jupyter.widget-view+json"]
+        return data
+
+
+def _check_value(name: str, control: Any, value: Any) -> None:
+    """Refuse a value a widget would clamp or reject, rather than let it change silently."""
+    low, high = getattr(control, "min", None), getattr(control, "max", None)
+    if low is not None and high is not None and not isinstance(value, (tuple, list)):
+        if not low <= value <= high:
+            raise InputError(f"control {name} takes values from {low} to {high}", field=name, value=value)
+    options = getattr(control, "options", None)
+    if options is not None:
+        allowed = [o[1] if isinstance(o, tuple) else o for o in options]
+        if value not in allowed:
+            raise InputError(f"control {name} takes one of {allowed}", field=name, value=value)
+
+
+def _shown(value: Any) -> str:
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def _live_kernel() -> bool:
+    """True inside an IPython kernel (where widgets have a frontend to talk to)."""
+    try:
+        from IPython import get_ipython
+    except ImportError:
+        return False
+    shell = get_ipython()
+    return shell is not None and getattr(shell, "kernel", None) is not None

@@ -1,0 +1,152 @@
+"""How a notebook shows its figures and long tables: numbered, captioned, with alt text, readable anywhere.
+
+:func:`figure` turns a matplotlib figure into one notebook output that every reader gets right:
+
+- ``text/html``: a ``<figure id="fig-3-2">`` holding the picture as a PNG data URI (rendered at twice the
+  display resolution, so it stays sharp on a high-density screen) with its ``alt`` text, and a
+  ``<figcaption>`` "Figure 3.2. ..."; JupyterLab, GitHub and the book show this.
+- ``image/png`` and ``text/plain`` fallbacks for renderers without HTML.
+- output metadata ``{"article_kit": {"figure": "kalman/gaussian_product_1d", "number": "3.2",
+  "caption": ..., "alt": ...}}``: the print edition reads it to place the figure's vector PDF instead.
+
+:func:`table` renders rows as an HTML table with the cells that are wrong marked, instead of a long
+``print`` of fixed-width text.
+"""
+from __future__ import annotations
+
+import base64
+import html
+import io
+from collections.abc import Iterable, Sequence
+from typing import Any
+
+from matplotlib.figure import Figure
+
+from article_kit.errors import InputError
+
+#: Pixels per inch of a figure on screen: a 3.3 in column figure is shown 400 px wide, so 6 pt text
+#: reads as 11 px (print sizes stay the export's; only the screen rendering is scaled).
+SCREEN_PPI = 120
+#: The PNG is rendered at this many device pixels per CSS pixel.
+DENSITY = 2
+#: No figure is shown wider than this (CSS px), so a page-width figure still fits a notebook column.
+MAX_WIDTH = 900
+
+
+def _png(fig: Figure, dpi: float) -> bytes:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": "article_kit"})
+    return buf.getvalue()
+
+
+def _check_number(number: str) -> str:
+    parts = str(number).split(".")
+    if len(parts) != 2 or not all(p.isdigit() for p in parts):
+        raise InputError("a figure number is '<chapter>.<k>', e.g. '3.2'", field="number", value=number)
+    return str(number)
+
+
+class FigureOutput:
+    """A numbered, captioned figure as a notebook output (see the module docstring)."""
+
+    def __init__(self, fig: Figure, number: str, caption: str, alt: str, *, name: str | None = None,
+                 width: int | None = None) -> None:
+        if not isinstance(fig, Figure):
+            raise InputError("display.figure needs a matplotlib Figure", field="fig", value=type(fig).__name__)
+        if not alt.strip():
+            raise InputError("every figure needs alt text that says what it shows", field="alt", value=alt)
+        self.number = _check_number(number)
+        self.caption = caption.strip()
+        self.alt = alt.strip()
+        self.name = name
+        inches = float(fig.get_size_inches()[0])
+        self.width = int(width or min(MAX_WIDTH, round(inches * SCREEN_PPI)))
+        self.png = _png(fig, dpi=self.width * DENSITY / inches)
+
+    @property
+    def anchor(self) -> str:
+        """The HTML id of the figure: ``fig-3-2`` for Figure 3.2 (link to it as ``#fig-3-2``)."""
+        return "fig-" + self.number.replace(".", "-")
+
+    def _repr_mimebundle_(self, include: Any = None, exclude: Any = None) -> tuple[dict, dict]:
+        b64 = base64.b64encode(self.png).decode("ascii")
+        caption = html.escape(self.caption)
+        page = (f'<figure id="{self.anchor}" class="ak-figure" style="margin:0.5em 0">'
+                f'<img src="data:image/png;base64,{b64}" alt="{html.escape(self.alt, quote=True)}" '
+                f'style="width:{self.width}px;max-width:100%;height:auto">'
+                f'<figcaption style="max-width:{self.width}px"><strong>Figure {self.number}.</strong> '
+                f'{caption}</figcaption></figure>')
+        data = {"text/html": page, "image/png": b64,
+                "text/plain": f"Figure {self.number}. {self.caption}"}
+        meta = {"article_kit": {"figure": self.name, "number": self.number, "caption": self.caption,
+                                "alt": self.alt},
+                "image/png": {"width": self.width}}
+        return data, meta
+
+
+def figure(fig: Figure, number: str, caption: str, alt: str, *, name: str | None = None,
+           width: int | None = None) -> FigureOutput:
+    """Show ``fig`` as Figure ``number`` with its caption and alt text (the cell's last expression).
+
+    ``name`` is the export registry's ``"article/name"`` when the figure is a registered one, so the
+    print edition can place its vector PDF. ``width`` is the display width in CSS pixels (default: the
+    figure's width in inches at :data:`SCREEN_PPI`, at most :data:`MAX_WIDTH`).
+    """
+    return FigureOutput(fig, number, caption, alt, name=name, width=width)
+
+
+class TableOutput:
+    """Rows shown as an HTML table, with wrong cells marked, and a fixed-width text fallback."""
+
+    def __init__(self, header: Sequence[str], rows: Iterable[Sequence[Any]], *, caption: str | None = None,
+                 marked: Iterable[tuple[int, int]] = (), notes: str | None = None) -> None:
+        self.header = [str(h) for h in header]
+        self.rows = [["" if v is None else str(v) for v in row] for row in rows]
+        for i, row in enumerate(self.rows):
+            if len(row) != len(self.header):
+                raise InputError(f"table row {i} has {len(row)} cells for {len(self.header)} columns",
+                                 field="rows", value=row)
+        self.marked = {(int(r), int(c)) for r, c in marked}
+        self.caption = caption
+        self.notes = notes
+
+    def _repr_html_(self) -> str:
+        esc = html.escape
+        out = ['<table class="ak-table" style="border-collapse:collapse;font-size:0.9em">']
+        if self.caption:
+            out.append(f'<caption style="caption-side:top;text-align:left;font-weight:bold">'
+                       f'{esc(self.caption)}</caption>')
+        out.append("<thead><tr>" + "".join(f'<th style="text-align:left;padding:2px 8px;'
+                                            f'border-bottom:1px solid #888">{esc(h)}</th>'
+                                            for h in self.header) + "</tr></thead><tbody>")
+        for i, row in enumerate(self.rows):
+            cells = []
+            for j, v in enumerate(row):
+                if (i, j) in self.marked:
+                    cells.append(f'<td class="ak-wrong" style="padding:2px 8px;background:#fde0d0;'
+                                 f'font-weight:bold" title="differs from the article">{esc(v)} &#x2717;</td>')
+                else:
+                    cells.append(f'<td style="padding:2px 8px">{esc(v)}</td>')
+            out.append("<tr>" + "".join(cells) + "</tr>")
+        out.append("</tbody></table>")
+        if self.notes:
+            out.append(f'<p style="font-size:0.85em">{esc(self.notes)}</p>')
+        return "".join(out)
+
+    def __repr__(self) -> str:
+        widths = [max([len(h)] + [len(r[j]) + (2 if (i, j) in self.marked else 0)
+                                  for i, r in enumerate(self.rows)]) for j, h in enumerate(self.header)]
+        lines = [self.caption] if self.caption else []
+        lines.append("  ".join(h.ljust(w) for h, w in zip(self.header, widths)))
+        for i, row in enumerate(self.rows):
+            lines.append("  ".join((v + " !" if (i, j) in self.marked else v).ljust(w)
+                                   for j, (v, w) in enumerate(zip(row, widths))))
+        if self.notes:
+            lines.append(self.notes)
+        return "\n".join(line.rstrip() for line in lines)
+
+
+def table(header: Sequence[str], rows: Iterable[Sequence[Any]], *, caption: str | None = None,
+          marked: Iterable[tuple[int, int]] = (), notes: str | None = None) -> TableOutput:
+    """Rows as a rendered table; ``marked`` holds the (row, column) cells to flag as wrong (0-based, body rows)."""
+    return TableOutput(header, rows, caption=caption, marked=marked, notes=notes)

@@ -1,0 +1,55 @@
+"""Keep saved notebooks readable without a kernel: ``python -m article_kit.nbtools NOTEBOOK...``.
+
+A live widget (a control panel, the rerun viewer) is saved by Jupyter as a reference to a model that
+lived only while the kernel ran: opened later it is an empty box, and JupyterLab marks the notebook as
+modified when it fails to restore the model. :func:`strip_widgets` removes those references and the
+saved widget state, leaving each output's static ``text/html`` and ``image/png`` pictures in place.
+``make notebooks`` runs it after executing every notebook; a test checks that none is left.
+"""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any
+
+import nbformat
+
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+
+
+def strip_widgets(nb: dict[str, Any]) -> int:
+    """Remove live-widget outputs and state from a notebook (in place); return how many were removed."""
+    removed = 0
+    nb.get("metadata", {}).pop("widgets", None)
+    for cell in nb.get("cells", []):
+        kept = []
+        for out in cell.get("outputs", []):
+            data = out.get("data")
+            if data and WIDGET_VIEW in data:
+                del data[WIDGET_VIEW]
+                removed += 1
+                if set(data) <= {"text/plain"}:
+                    continue  # nothing but the widget's repr, e.g. "VBox(children=...)"
+            kept.append(out)
+        if "outputs" in cell:
+            cell["outputs"] = kept
+    return removed
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Strip widget state from each notebook named on the command line, rewriting it in place."""
+    names = sys.argv[1:] if argv is None else argv
+    if not names:
+        print("usage: python -m article_kit.nbtools NOTEBOOK.ipynb...", file=sys.stderr)
+        return 2
+    for name in names:
+        path = Path(name)
+        nb = nbformat.read(path, as_version=4)
+        count = strip_widgets(nb)
+        nbformat.write(nb, path)
+        print(f"{path.name}: {count} live widget output(s) stripped")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
