@@ -9,6 +9,9 @@
 - zone grid from cache: loading and verifying the cached grid (checksum included), no peer.
 - full-page map: :func:`article_kit.solar.render_map` at page size from the cached grids, drawn to
   a 300 dpi PNG in memory; no peer.
+- live map panel: the notebook's control panel (:func:`article_kit.solar.explore.map_panel`) redrawn
+  for six settings (date, DST, Sun, scenario, city, date), each with its screen PNG; the worst is
+  reported; no peer.
 
 Run: ``.venv/bin/python benchmarks/bench_solar.py``. Ratios above 1 mean we are faster.
 """
@@ -16,6 +19,7 @@ from __future__ import annotations
 
 import io
 import time
+from datetime import date
 
 import numpy as np
 import shapely
@@ -23,7 +27,7 @@ from shapely.geometry import Polygon
 
 from common import Result, best_of, report
 
-from article_kit.solar import zones
+from article_kit.solar import explore, zones
 from article_kit.solar.figures import ARTICLE_DATE
 from article_kit.solar.raster import Grid
 from article_kit.solar.render import render_map
@@ -100,6 +104,13 @@ def main() -> None:
 
     results.append(Result("full-page map (render + 300 dpi PNG)", best_of(page, repeat=2), "s", goal="< 10 s",
                           higher_is_better=False))
+
+    panel = explore.map_panel()   # builds the 0.25 degree grid cache if missing
+    settings = [{"date": date(2015, 1, 15)}, {"dst": True}, {"sun": "apparent"}, {"scenario": "tzdata"},
+                {"city": "Perth"}, {"date": date(1985, 7, 1)}]
+    redraws = explore.redraw_seconds(panel, settings)
+    results.append(Result("live map panel: redraw + screen PNG (worst of 6 settings)", max(redraws), "s",
+                          goal="< 1 s", higher_is_better=False))
     report("solar", results)
 
 

@@ -8,7 +8,9 @@ from Natural Earth, cities from GeoNames, and corrections in ``data/solar/overri
 Modules: :mod:`.tzdb` (offsets), :mod:`.sun` (equation of time), :mod:`.zones` and :mod:`.raster`
 (the zone grid), :mod:`.atlas` (countries), :mod:`.cities`, :mod:`.overrides`, :mod:`.offsets`
 (solar offset), :mod:`.labels` (label placement), :mod:`.projection`, :mod:`.changes`,
-:mod:`.claims`; plotting in :mod:`.render`, :mod:`.figures` and :mod:`.recordings`.
+:mod:`.claims`, :mod:`.errata`; plotting in :mod:`.render`, :mod:`.figures` and :mod:`.recordings`;
+for the notebook :mod:`.listing` (the algorithm on the page), :mod:`.explore` (live controls and the
+animation) and :mod:`.solutions` (the exercises).
 """
 from article_kit.solar.changes import ZoneChange, changes
 from article_kit.solar.claims import border_jumps, claims_table

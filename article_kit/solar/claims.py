@@ -2,7 +2,9 @@
 
 - the largest offset jump across a land border (the article: Afghanistan UTC+04:30 against China
   UTC+08:00, 3.5 h over a 90 km border);
-- the 1.5 h step between Western and Central Australia;
+- Russia's share of the Earth's surface and of its land (the article: 3.5 % and 11.5 %);
+- the 1.5 h step at Western Australia's borders (with the Northern Territory all year; with South
+  Australia only in standard time);
 - Mexico's four zones across about 30 degrees of longitude (Tijuana to Cancun);
 - where solar noon comes latest on the clock (the article: China, "still very red");
 - the offsets with the fewest residents (UTC+10:30 Lord Howe, UTC+12:45 Chatham, and a what-if
@@ -11,6 +13,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from datetime import datetime, timezone
 from typing import Any
 
 import numpy as np
@@ -18,6 +21,7 @@ import numpy as np
 from article_kit.solar import atlas, cities, zones
 from article_kit.solar.offsets import OffsetMap, offset_map
 from article_kit.solar.overrides import DEFAULT_SCENARIO, Scenario, scenario
+from article_kit.solar.sun import clock_minus_solar
 from article_kit.solar.tzdb import format_offset, single_instant
 
 
@@ -102,13 +106,44 @@ def offset_population(when: Any, dst: bool = False, overrides: str | Scenario | 
     return dict(sorted(out.items()))
 
 
+def red_share(om: OffsetMap) -> tuple[float, float]:
+    """Share of inhabited land (by area) and of people (GeoNames places of >= 500) whose solar noon
+    comes after 12:00 on the clock: how far the map is "skewed toward the red"."""
+    area = np.broadcast_to(om.grid.cell_area_km2()[:, None], om.grid.shape)
+    land = om.inhabited_land
+    places = cities.populated_places()
+    ids = zones.zone_grid(om.grid.res).zone_at(places.lat, places.lon)
+    ok = np.append(om.inhabited, False)[ids]
+    late = clock_minus_solar(np.append(om.zone_offset, np.nan)[ids], places.lon)[ok]
+    people = places.population[ok]
+    return (float(area[land & (om.solar > 0)].sum() / area[land].sum()),
+            float(people[late > 0].sum() / people.sum()))
+
+
+def zone_width_km(om: OffsetMap, zone: str) -> float:
+    """East-west extent of a zone's land, in km along its mean latitude (Eucla's strip: the article's 350 km)."""
+    rows, cols = np.nonzero((om.zone_ids == om.zone_names.index(zone)) & om.land)
+    lons, lats = om.grid.lons()[cols], om.grid.lats()[rows]
+    return float((lons.max() - lons.min() + om.grid.res) * 111.32 * np.cos(np.radians(lats.mean())))
+
+
 @dataclass(frozen=True)
 class Claim:
-    """One row of the claims table: what the article says, what the data say."""
+    """One row of the claims table: what the article says, what the data say, and how far to trust it.
+
+    ``verdict`` is one of :data:`VERDICTS`; ``caveat`` says what the computed value can and cannot
+    show (it belongs in the same row as the number, not in a remark further down).
+    """
 
     claim: str
     article: str
     computed: str
+    verdict: str = "holds"
+    caveat: str = ""
+
+
+#: How a claim fares against the data.
+VERDICTS = ("holds", "holds, with a condition", "wrong", "not measurable with this data")
 
 
 def mexico_width() -> float:
@@ -118,37 +153,88 @@ def mexico_width() -> float:
     return lon["Cancún"] - lon["Tijuana"]
 
 
+#: January of the article's summer: the southern hemisphere's DST season.
+SOUTHERN_SUMMER = datetime(2015, 1, 15, 12, tzinfo=timezone.utc)
+
+
+def australia_steps(when: Any = SOUTHERN_SUMMER, dst: bool = True) -> dict[str, float]:
+    """The offset steps (hours) at Western Australia's borders: with the Northern Territory (Perth
+    against Darwin) and with South Australia (Perth against Adelaide), on the legal map.
+
+    Neither Western Australia nor the Northern Territory keeps DST, so the first step is 1.5 h all
+    year; South Australia adds an hour from October to April, so the second is 2.5 h then.
+    """
+    rules = scenario(DEFAULT_SCENARIO)
+    instant = single_instant(when)
+    perth, darwin, adelaide = (rules.offset(z, instant, dst) for z in
+                               ("Australia/Perth", "Australia/Darwin", "Australia/Adelaide"))
+    return {"WA/NT": darwin - perth, "WA/SA": adelaide - perth}
+
+
 def claims_table(when: Any, dst: bool = False, res: float = zones.DEFAULT_RES) -> list[Claim]:
     """The article's claims against the data at instant ``when`` (standard time by default)."""
     om = offset_map(when, dst=dst, res=res)
     jumps = border_jumps(om)
     top = jumps[0]
-    afg = max((j.jump for j in jumps if {j.country_a, j.country_b} == {"Afghanistan", "China"}), default=0.0)
-    rules = scenario(DEFAULT_SCENARIO)
-    instant = single_instant(when)
-    perth, adelaide = (rules.offset(z, instant, dst) for z in ("Australia/Perth", "Australia/Adelaide"))
+    afg_china = {top.country_a, top.country_b} == {"Afghanistan", "China"}
+    plain = border_jumps(offset_map(when, dst=dst, overrides="tzdata", res=res))
+    afg_plain = max((j.jump for j in plain if {j.country_a, j.country_b} == {"Afghanistan", "China"}), default=0.0)
+    standard = australia_steps(when, dst=False)
+    summer = australia_steps(SOUTHERN_SUMMER, dst=True)
     mexico = distinct_offsets(om, "Mexico")
     late = latest_noon(om, top=3)
-    people = offset_population(instant, dst=dst, res=res)
-    fewest = sorted(people.items(), key=lambda kv: kv[1])[:3]
-    acwst = offset_population(instant, dst=dst, overrides="acwst", res=res).get(8.75, 0)
+    people = offset_population(when, dst=dst, res=res)
+    acwst = offset_population(when, dst=dst, overrides="acwst", res=res).get(8.75, 0)
+    surface, land = land_share("Russia", res)
+    red_land, red_people = red_share(om)
+    zone_land, zone_all = zones_share("RU", res)
+    census = ("no census: GeoNames lists places of 500 people or more (and a few seats below that), "
+              "so a community of a few hundred counts as 0")
     return [
-        Claim("largest offset jump across a land border", "Afghanistan-China, 3.5 h",
-              f"{top.country_a}-{top.country_b}, {top.jump:g} h "
-              f"({format_offset(top.offset_a)} vs {format_offset(top.offset_b)})"
-              + ("" if {top.country_a, top.country_b} == {"Afghanistan", "China"}
-                 else f"; Afghanistan-China {afg:g} h")),
-        Claim("Western vs Central Australia", "1.5 h", f"{adelaide - perth:g} h "
-              f"({format_offset(perth)} vs {format_offset(adelaide)})"),
+        Claim("Russia's share of the Earth's surface", "about 3.5 %", f"{surface:.2%}", "wrong",
+              f"Natural Earth's Russia, {res:g} degree cells weighted by their spherical area; the "
+              f"official 17.1 M km2 gives 3.35 %; tzdata's {len(country_zones('RU'))} RU zones: "
+              f"{zone_land:.2%} on land, {zone_all:.2%} with their territorial sea"),
+        Claim("Russia's share of the land", "11.5 %", f"{land:.1%}", "holds", "Antarctica counted as land"),
+        Claim("largest offset jump across a land border", "Afghanistan (UTC+04:30) - China (UTC+08:00), 3.5 h",
+              f"{top.country_a}-{top.country_b}, {top.jump:g} h", "holds" if afg_china else "wrong",
+              f"with Xinjiang on Beijing time (legal); on tzdata's local Xinjiang time, UTC+06:00, "
+              f"Afghanistan-China is {afg_plain:g} h"),
+        Claim("Western Australia against its neighbours", "a whole hour and a half",
+              f"WA/NT {standard['WA/NT']:g} h all year; WA/SA {standard['WA/SA']:g} h, "
+              f"{summer['WA/SA']:g} h in the southern summer", "holds, with a condition",
+              "Darwin keeps no DST, so WA/NT stays 1.5 h; Adelaide's DST makes WA/SA 2.5 h from October to April"),
         Claim("Mexico's zones", "four, over about 30 degrees of longitude",
-              f"{len(mexico)} ({', '.join(format_offset(v) for v in mexico)}); "
-              f"Tijuana to Cancun {mexico_width():.1f} degrees"),
-        Claim("where solar noon is latest", "China's west, very red",
-              "; ".join(f"{n} +{h:.2f} h" for n, h in late)),
-        Claim("least populated offsets", "UTC+10:30 (about 360), UTC+12:45 (about 600); UTC+08:45 "
-              "about 200 if official", "; ".join(f"{format_offset(o)}: {p:,}" for o, p in fewest)
-              + f"; UTC+08:45 if official: {acwst:,} (places of 500 or more only)"),
+              f"{len(mexico)} ({', '.join(format_offset(v) for v in mexico)}); Tijuana to Cancun "
+              f"{mexico_width():.1f} degrees", "holds"),
+        Claim("the map is skewed toward the red", "solar noon mostly after 12:00",
+              f"{red_land:.0%} of inhabited land, {red_people:.0%} of people", "holds",
+              "standard time; people: GeoNames places of 500 or more"),
+        Claim("Eucla's strip along the coast", "about 350 km",
+              f"{zone_width_km(om, 'Australia/Eucla'):.0f} km", "holds",
+              "east-west extent of Australia/Eucla's land in timezone-boundary-builder"),
+        Claim("where solar noon is latest", "China, very red", "; ".join(f"{n} +{h:.2f} h" for n, h in late),
+              "holds" if late[0][0] == "China" else "holds, with a condition",
+              "" if late[0][0] == "China" else "China's far west leads on the 0.1 degree grid; coarser "
+              "cells blur the border"),
+        Claim("residents of UTC+10:30 (Lord Howe)", "about 360", f"{people.get(10.5, 0):,}",
+              "not measurable with this data", census),
+        Claim("residents of UTC+12:45 (Chatham Islands)", "roughly 600", f"{people.get(12.75, 0):,}",
+              "not measurable with this data", census + " (the one place listed is Waitangi, 140)"),
+        Claim("residents of UTC+08:45 if official (Eucla)", "about 200", f"{acwst:,}",
+              "not measurable with this data", census),
     ]
+
+
+def claims_display(rows: list[Claim]) -> Any:
+    """The claims as a rendered table (:func:`article_kit.display.table`), wrong verdicts marked."""
+    from article_kit.display import table
+
+    header = ["claim", "article", "data", "verdict", "caveat"]
+    body = [[r.claim, r.article, r.computed, r.verdict, r.caveat] for r in rows]
+    marked = [(i, 2) for i, r in enumerate(rows) if r.verdict == "wrong"]
+    return table(header, body, marked=marked,
+                 caption="The article's claims against the data (marked: the article's figure is wrong)")
 
 
 def land_share(country: str, res: float = zones.DEFAULT_RES) -> tuple[float, float]:
@@ -162,3 +248,23 @@ def land_share(country: str, res: float = zones.DEFAULT_RES) -> tuple[float, flo
     area = np.broadcast_to(zones.Grid(res).cell_area_km2()[:, None], ids.shape)
     mine = float(area[ids == index].sum())
     return mine / float(area.sum()), mine / float(area[ids >= 0].sum())
+
+
+def country_zones(code: str) -> tuple[str, ...]:
+    """The zones tzdata's ``zone.tab`` lists for an ISO 3166 alpha-2 country code (``"RU"``: 26 zones;
+    Europe/Simferopol is listed under ``"UA"``)."""
+    from importlib.resources import files
+
+    text = files("tzdata").joinpath("zoneinfo", "zone.tab").read_text(encoding="utf-8")
+    return tuple(line.split("\t")[2] for line in text.splitlines() if line.startswith(code + "\t"))
+
+
+def zones_share(code: str, res: float = zones.DEFAULT_RES) -> tuple[float, float]:
+    """Share of the Earth's surface in a country's zones (:func:`country_zones`): their land cells only,
+    and their whole territories (the zone polygons reach 12 nautical miles out to sea)."""
+    zgrid = zones.zone_grid(res)
+    mine = np.isin(zgrid.ids, [i for i, n in enumerate(zgrid.names) if n in set(country_zones(code))])
+    area = np.broadcast_to(zgrid.grid.cell_area_km2()[:, None], zgrid.grid.shape)
+    land = atlas.country_grid(res) >= 0
+    total = float(area.sum())
+    return float(area[mine & land].sum()) / total, float(area[mine].sum()) / total

@@ -32,27 +32,34 @@ DRAFT = {"res": 0.25, "dpi": 120.0}
 
 
 @register_figure("solar", "solar_map", size="two_column_tall",
-                 caption="Clock time minus mean solar time under standard time, 1 June 2015, as on the "
-                         "article's map (Xinjiang on Beijing time, Eucla on Perth time), generated end to end.")
+                 caption="Clock time minus mean solar time under standard time, 1 June 2015, on official "
+                         "time (Xinjiang on Beijing time, Eucla on Perth time), generated end to end.")
 def plot_solar_map(when: datetime = ARTICLE_DATE, dst: bool = False, apparent: bool = False,
                    res: float = zones.DEFAULT_RES, dpi: float = 300.0,
                    central_meridian: float = render.CENTRAL_MERIDIAN,
-                   projection: str = "miller", size: str = "two_column_tall") -> Figure:
-    """The headline map."""
+                   projection: str = "miller", size: str = "two_column_tall",
+                   label_style: render.LabelStyle = render.LabelStyle()) -> Figure:
+    """The headline map (``label_style=render.SCREEN_LABELS`` for the notebook's screen rendering)."""
     return render.render_map(when, dst=dst, apparent=apparent, res=res, dpi=dpi, size=size,
-                             central_meridian=central_meridian, projection=projection)
+                             central_meridian=central_meridian, projection=projection, label_style=label_style)
 
 
 @register_figure("solar", "standard_vs_dst", size="page",
                  caption="Standard time (top) against the clocks in force (bottom) on 1 July 2015: summer "
                          "time pushes the northern hemisphere further into the red.")
-def plot_standard_vs_dst(res: float = zones.DEFAULT_RES, dpi: float = 300.0) -> Figure:
+def plot_standard_vs_dst(res: float = zones.DEFAULT_RES, dpi: float = 300.0,
+                         label_style: render.LabelStyle = render.LabelStyle()) -> Figure:
     """Full page: the standard-time and the DST map of one summer day."""
     when = datetime(2015, 7, 1, 12, tzinfo=UTC)
     std = offset_map(when, dst=False, res=res)
     summer = offset_map(when, dst=True, res=res)
     return render.render_panels([(std, render.title_of(std)), (summer, render.title_of(summer))],
-                                size="page", dpi=dpi)
+                                size="page", dpi=dpi, label_style=label_style)
+
+
+#: Labels of the half-width panel of :func:`plot_map_steps`: 6 pt, so only the zones and a few
+#: countries and cities fit (the optimiser drops the rest).
+STEP_LABELS = render.LabelStyle(zone_pt=6.0, country_pt=6.0, city_pt=6.0, countries=8, cities=5)
 
 
 @register_figure("solar", "map_steps", size="two_column_tall",
@@ -66,15 +73,17 @@ def plot_map_steps(when: datetime = ARTICLE_DATE, res: float = 0.25, dpi: float 
     fw, fh = fig.get_size_inches()
     proj = render.Projection("miller", render.CENTRAL_MERIDIAN)
     aspect = render.Frame(proj, render.LAT_RANGE, 1, 1).aspect
-    w = (fw - 0.3) / 2
+    top, title_h, legend = 0.12, 0.25, 0.8   # inches: above the panels, per panel title, the legend band
+    w = min((fw - 0.3) / 2, (fh - top - legend - 2 * title_h) / 2 / aspect)
     h = w * aspect
+    margin = (fw - 2 * w - 0.1) / 2
     titles = ["1. zone territories (colour: UTC offset)", "2. land, sea, country borders",
               "3. clock minus solar time on inhabited land", "4. labels placed automatically"]
     axes = []
     for k, title in enumerate(titles):
         col, row = k % 2, k // 2
-        left = 0.1 + col * (w + 0.1)
-        bottom = fh - 0.25 - (row + 1) * (h + 0.3) + 0.05
+        left = margin + col * (w + 0.1)
+        bottom = fh - top - (row + 1) * (h + title_h)
         ax = fig.add_axes((left / fw, bottom / fh, w / fw, h / fh))
         ax.set_title(title, fontsize=7)
         axes.append(ax)
@@ -96,14 +105,14 @@ def plot_map_steps(when: datetime = ARTICLE_DATE, res: float = 0.25, dpi: float 
         ax.set_ylim(frame.extent[2:])
         ax.set_xticks([])
         ax.set_yticks([])
-    render.draw_borders(axes[1], proj, linewidth=0.3)
-    small = render.LabelStyle(zone_pt=3.2, country_pt=2.8, city_pt=2.6, countries=25, cities=20)
-    placement = render.draw_map(axes[3], om, dpi=dpi, label_style=small)
-    axes[3].set_title(f"{titles[3]} (overlaps {placement.overlaps_before} -> {placement.overlaps_after})",
+    render.draw_borders(axes[1], proj)
+    placement = render.draw_map(axes[3], om, dpi=dpi, label_style=STEP_LABELS)
+    axes[3].set_title(f"4. labels placed (overlaps {placement.overlaps_before} -> {placement.overlaps_after})",
                       fontsize=7)
-    cax = fig.add_axes((0.25, 0.35 / fh, 0.5, 0.06 / fh))
+    cax = fig.add_axes((0.2, 0.5 / fh, 0.6, 0.06 / fh))
     render.draw_legend(cax)
-    fig.text(0.5, 0.03 / fh, render.attribution(), ha="center", va="bottom", fontsize=3.6, color="#444444")
+    fig.text(0.5, 0.03 / fh, render.attribution(fw - 0.3), ha="center", va="bottom", fontsize=render.MIN_PT,
+             color="#444444", linespacing=1.1)
     return fig
 
 
@@ -151,8 +160,9 @@ def plot_mean_vs_apparent(year: int = 2015) -> Figure:
         colour = style.PALETTE[k]
         mean = solar_offset(np.full(len(days), lat), np.full(len(days), lon), stamps, dst=False)
         true = solar_offset(np.full(len(days), lat), np.full(len(days), lon), stamps, dst=True, apparent=True)
-        ax.plot(doy, mean * 60, color=colour, linewidth=0.7, linestyle="-")
-        ax.plot(doy, true * 60, color=colour, linewidth=1.5, linestyle="-", label=name)
+        dash = style.LINESTYLES[k]   # colour and dash pattern: the cities stay apart in greyscale
+        ax.plot(doy, mean * 60, color=colour, linewidth=0.7, linestyle=dash)
+        ax.plot(doy, true * 60, color=colour, linewidth=1.5, linestyle=dash, label=name)
     ax.axhline(0, color=style.COLORS["grey"], linewidth=0.6)
     ax.set_xlabel(f"day of {year}")
     ax.set_ylabel("solar noon after 12:00 on the clock (min)")

@@ -9,11 +9,15 @@ Timeline ``year`` (a sequence). Entities:
 - ``stats/distinct_offsets``: how many distinct offsets inhabited zones use;
 - ``changes``: one text entry per year naming the zones whose standard offset changed since the
   year before: the time it takes to change the time.
+
+The blueprint (:func:`layout`) puts the map on top and the two series and the log of changes below,
+playing two years a second.
 """
 from __future__ import annotations
 
 from datetime import datetime, timezone
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import matplotlib
 import numpy as np
@@ -21,7 +25,7 @@ from matplotlib.colors import Normalize, to_rgba
 
 from article_kit import style
 from article_kit.export import register_recording
-from article_kit.recording import open_recording
+from article_kit.recording import blueprint, open_recording
 from article_kit.solar import cities, render, zones
 from article_kit.solar.changes import changes
 from article_kit.solar.figures import LATEST_DATE
@@ -29,7 +33,27 @@ from article_kit.solar.offsets import OffsetMap, offset_map
 from article_kit.solar.sun import clock_minus_solar
 from article_kit.solar.tzdb import format_offset
 
+if TYPE_CHECKING:
+    import rerun.blueprint as rrb
+
+MAP_VIEW = "Clock time minus solar time, standard time on 1 July"
+LATE_VIEW = "How late noon comes for the average person (min)"
+OFFSETS_VIEW = "Distinct offsets in use"
+CHANGES_VIEW = "Zones that changed"
+
 FIRST_YEAR = 1970
+
+
+def layout() -> rrb.Blueprint:
+    """The year-by-year layout: the map above, the series and the changes below."""
+    import rerun.blueprint as rrb
+
+    return blueprint(rrb.Vertical(
+        rrb.Spatial2DView(origin="/solar_map", name=MAP_VIEW),
+        rrb.Horizontal(rrb.TimeSeriesView(origin="/stats/late_minutes", name=LATE_VIEW),
+                       rrb.TimeSeriesView(origin="/stats/distinct_offsets", name=OFFSETS_VIEW),
+                       rrb.TextLogView(origin="/changes", name=CHANGES_VIEW)),
+        row_shares=[3, 2]), timeline="year", fps=2)
 RES = 0.5
 
 
@@ -69,7 +93,9 @@ def record_years(path: Path, first: int = FIRST_YEAR, last: int = LATEST_DATE.ye
 
     places = cities.populated_places()
     place_zone = zones.zone_grid(res).zone_at(places.lat, places.lon)
-    with open_recording(path, "article_kit/solar_years") as rec:
+    with open_recording(path, "article_kit/solar_years", layout()) as rec:
+        rec.log("stats/late_minutes", rr.SeriesLines(names="minutes late"), static=True)
+        rec.log("stats/distinct_offsets", rr.SeriesLines(names="offsets"), static=True)
         previous = None
         for year in range(first, last + 1):
             when = datetime(year, 7, 1, 12, tzinfo=timezone.utc)

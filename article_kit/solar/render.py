@@ -10,6 +10,7 @@ instead of by hand; finally the legend in hours and minutes and the attribution.
 from __future__ import annotations
 
 import functools
+import textwrap
 from dataclasses import dataclass
 from typing import Any
 
@@ -30,7 +31,7 @@ from article_kit.solar.changes import changes
 from article_kit.solar.offsets import OffsetMap, offset_map
 from article_kit.solar.overrides import DEFAULT_SCENARIO, Scenario
 from article_kit.solar.projection import Projection
-from article_kit.solar.tzdb import TZDATA_VERSION, format_offset, single_instant
+from article_kit.solar.tzdb import TZDATA_VERSION, single_instant
 
 #: The gradient saturates at this many hours either side of solar time.
 VLIM = 3.0
@@ -40,13 +41,29 @@ LAT_RANGE = (-78.0, 84.0)
 SEA = "#dde6ec"
 UNINHABITED = "#cfcfcf"
 BOUNDARY = (0.15, 0.15, 0.15)
+#: Print rules every map keeps at its print size (the preflight checks them): the smallest type and
+#: the thinnest stroke, in points.
+MIN_PT, MIN_STROKE = 6.0, 0.25
+#: Coastlines and country borders at print size, points.
+COAST_PT, BORDER_PT = 0.3, 0.4
 
 
-def attribution() -> str:
-    """The data credits printed on every map."""
-    return (f"Zones: timezone-boundary-builder {zones.finder().data_version} (ODbL) via timezonefinder; "
+def attribution(width_in: float | None = None, pt: float = MIN_PT) -> str:
+    """The data credits printed on every map, wrapped to lines of ``width_in`` inches at ``pt`` points."""
+    text = (f"Zones: timezone-boundary-builder {zones.finder().data_version} (ODbL) via timezonefinder; "
             f"offsets: IANA tzdata {TZDATA_VERSION}; land and borders: Natural Earth (public domain); "
             f"{cities.ATTRIBUTION}")
+    if width_in is None:
+        return text
+    return "\n".join(textwrap.wrap(text, width=int(width_in * 72 / (0.55 * pt))))
+
+
+def zone_label(hours: float) -> str:
+    """A zone's map label, short enough to fit 6 pt type in small zones: ``+8``, ``+5:45``, ``-3:30``."""
+    minutes = int(round(hours * 60))
+    sign = "-" if minutes < 0 else "+"
+    h, m = divmod(abs(minutes), 60)
+    return f"{sign}{h}" + (f":{m:02d}" if m else "")
 
 
 def format_hours(hours: float) -> str:
@@ -133,11 +150,12 @@ def project(om: OffsetMap, frame: Frame) -> MapImage:
     return MapImage(frame, solar, code, om.land[rr, cc], om.inhabited_land[rr, cc], om.country[rr, cc])
 
 
-def draw_borders(ax: Axes, projection: Projection, *, linewidth: float = 0.3) -> None:
-    """Step 4: country borders (arcs two countries share) and coastlines as vector lines."""
+def draw_borders(ax: Axes, projection: Projection, *, coast: float = COAST_PT, border: float = BORDER_PT) -> None:
+    """Step 4: country borders (arcs two countries share) and coastlines as vector lines, ``coast``
+    and ``border`` points wide (never under :data:`MIN_STROKE`, the printers' hairline)."""
     geo = atlas.atlas()
-    for lines, colour, width in ((geo.coastlines, "#555555", linewidth * 0.8),
-                                 (geo.borders, "#333333", linewidth)):
+    for lines, colour, width in ((geo.coastlines, "#555555", max(coast, MIN_STROKE)),
+                                 (geo.borders, "#333333", max(border, MIN_STROKE))):
         pieces = [p for arc in lines for p in projection.polyline(arc[0], arc[1])]
         ax.add_collection(LineCollection(pieces, colors=colour, linewidths=width, capstyle="round"))
 
@@ -193,13 +211,23 @@ def zone_anchors(om: OffsetMap) -> list[tuple[float, float, float]]:
 
 @dataclass(frozen=True)
 class LabelStyle:
-    """Font sizes (pt) and how many country and city labels a map of this size carries."""
+    """Font sizes (pt) and how many country and city labels a map of this size carries.
 
-    zone_pt: float = 4.2
-    country_pt: float = 4.0
-    city_pt: float = 3.6
-    countries: int = 45
-    cities: int = 40
+    The default is the print map at two-column width: 6 pt at least, so fewer labels than a
+    poster would carry (the optimiser drops what does not fit). :data:`SCREEN_LABELS` is the
+    notebook's rendering, shown about 900 px wide.
+    """
+
+    zone_pt: float = 6.5
+    country_pt: float = 6.0
+    city_pt: float = 6.0
+    countries: int = 24
+    cities: int = 16
+
+
+#: Labels for the notebook's screen rendering (the figure shown about 900 px wide, so 8 pt reads as
+#: about 14 px): larger type, fewer labels.
+SCREEN_LABELS = LabelStyle(zone_pt=8.0, country_pt=7.5, city_pt=7.0, countries=16, cities=10)
 
 
 def _text_size(text: str, pt: float, units_per_inch: tuple[float, float]) -> tuple[float, float]:
@@ -259,7 +287,7 @@ def build_labels(om: OffsetMap, image: MapImage, units_per_inch: tuple[float, fl
                                 np.clip(cand[:, 1], y0 + h / 2, y1 - h / 2)])
 
     for value, lon, lat in zone_anchors(om):
-        text = format_offset(value)
+        text = zone_label(value)
         x, y = float(proj.x(lon)), float(proj.y(lat))
         if not inside(y):
             continue
@@ -314,7 +342,7 @@ def draw_map(ax: Axes, om: OffsetMap, *, projection: str = "miller", central_mer
     image = project(om, frame)
     x0, x1, y0, y1 = frame.extent
     ax.imshow(image.rgba(), extent=frame.extent, origin="upper", interpolation="nearest", aspect="auto")
-    draw_borders(ax, proj, linewidth=0.25 if dpi >= 200 else 0.35)
+    draw_borders(ax, proj)
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_xticks([])
@@ -331,7 +359,7 @@ def draw_map(ax: Axes, om: OffsetMap, *, projection: str = "miller", central_mer
     colours = {"zone": "#000000", "country": "#5a5a5a", "city": "#1a1a1a"}
     for spec, (kind, pt), centre, shown in zip(specs, styles, placement.centres, placement.shown):
         if kind == "city":
-            ax.plot(*spec.anchor, marker="o", markersize=1.2, color="black", linestyle="none")
+            ax.plot(*spec.anchor, marker="o", markersize=1.6, markeredgewidth=0, color="black", linestyle="none")
         if not shown:
             continue
         if kind != "city":
@@ -341,13 +369,14 @@ def draw_map(ax: Axes, om: OffsetMap, *, projection: str = "miller", central_mer
                 edge = np.clip(np.array(spec.anchor), centre - size / 2, centre + size / 2)
                 ax.plot([spec.anchor[0], edge[0]], [spec.anchor[1], edge[1]], color=colours[kind],
                         linewidth=0.6, linestyle="-", solid_capstyle="round")
-                ax.plot(*spec.anchor, marker="o", markersize=1.0, color=colours[kind], linestyle="none")
+                ax.plot(*spec.anchor, marker="o", markersize=1.4, markeredgewidth=0, color=colours[kind],
+                        linestyle="none")
         # one font face only (no bold or italic): every PDF embeds a single subset of DejaVu Sans
         ax.text(centre[0], centre[1], spec.text, fontsize=pt, ha="center", va="center", color=colours[kind])
     return placement
 
 
-def draw_legend(cax: Axes, vlim: float = VLIM, *, apparent: bool = False) -> None:
+def draw_legend(cax: Axes, vlim: float = VLIM, *, apparent: bool = False, zone_labels: bool = True) -> None:
     """Step 6: the colour bar in hours and minutes, with the muted classes alongside."""
     cm = matplotlib.colormaps[style.DIVERGING]
     bar = Colorbar(cax, cmap=cm, norm=Normalize(-vlim, vlim), orientation="horizontal", extend="both")
@@ -355,8 +384,9 @@ def draw_legend(cax: Axes, vlim: float = VLIM, *, apparent: bool = False) -> Non
     bar.set_ticks(ticks, labels=[format_hours(t) for t in ticks])
     kind = "apparent (sundial)" if apparent else "mean"
     bar.set_label(f"clock time minus {kind} solar time (h:mm): blue, the Sun culminates before 12:00 "
-                  f"on the clock; red, after", fontsize=5.5, labelpad=1.5)
-    cax.tick_params(labelsize=6, length=2)
+                  f"on the clock; red, after" + (". Zone labels: UTC offset" if zone_labels else ""),
+                  fontsize=MIN_PT, labelpad=1.5)
+    cax.tick_params(labelsize=MIN_PT, length=2)
 
 
 def title_of(om: OffsetMap) -> str:
@@ -369,7 +399,7 @@ def title_of(om: OffsetMap) -> str:
 
 #: Space (in) around each map: the title band above it and the side margins; below the last map,
 #: the band for the colour bar and the credit line.
-TITLE_H, MARGIN, LEGEND_H = 0.2, 0.05, 0.62
+TITLE_H, MARGIN, LEGEND_H = 0.2, 0.05, 0.72
 
 
 def stack_layout(fw: float, fh: float, aspect: float, n: int, title_h: float = TITLE_H,
@@ -407,9 +437,10 @@ def render_panels(panels: list[tuple[OffsetMap, str]], size: str = "two_column_t
                                    show_labels=show_labels, label_style=label_style, seed=seed))
         fig.text(0.5, (top - TITLE_H / 2 - (title_h - TITLE_H) * 0.7) / fh, title, ha="center", va="center",
                  fontsize=8)
-    cax = fig.add_axes((0.2, 0.4 / fh, 0.6, 0.07 / fh))
-    draw_legend(cax, apparent=any(om.apparent for om, _ in panels))
-    fig.text(0.5, 0.03 / fh, attribution(), ha="center", va="bottom", fontsize=3.6, color="#444444")
+    cax = fig.add_axes((0.2, 0.5 / fh, 0.6, 0.07 / fh))
+    draw_legend(cax, apparent=any(om.apparent for om, _ in panels), zone_labels=show_labels)
+    fig.text(0.5, 0.03 / fh, attribution(fw - 0.3), ha="center", va="bottom", fontsize=MIN_PT, color="#444444",
+             linespacing=1.1)
     fig.label_placements = placements
     return fig
 
@@ -455,7 +486,7 @@ def render_change_map(start: Any, end: Any, dst: bool = False, projection: str =
     fig.set_layout_engine("none")
     fw, fh = fig.get_size_inches()
     proj = Projection(projection, central_meridian)
-    map_w, map_h, spare = stack_layout(fw, fh, Frame(proj, LAT_RANGE, 1, 1).aspect, 1, title_h=0.22, bottom_h=0.75)
+    map_w, map_h, spare = stack_layout(fw, fh, Frame(proj, LAT_RANGE, 1, 1).aspect, 1, title_h=0.22, bottom_h=1.0)
     ax = fig.add_axes(((fw - map_w) / 2 / fw, (fh - 0.22 - spare / 2 - map_h) / fh, map_w / fw, map_h / fh))
     box = ax.get_position()
     frame = Frame(proj, LAT_RANGE, int(round(box.width * fw * dpi)), int(round(box.height * fh * dpi)))
@@ -474,7 +505,7 @@ def render_change_map(start: Any, end: Any, dst: bool = False, projection: str =
     edge = boundary_mask(code)
     rgba[edge, :3] = rgba[edge, :3] * 0.5 + np.array(BOUNDARY) * 0.5
     ax.imshow(rgba, extent=frame.extent, origin="upper", interpolation="nearest", aspect="auto")
-    draw_borders(ax, proj, linewidth=0.25)
+    draw_borders(ax, proj)
     x0, x1, y0, y1 = frame.extent
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
@@ -486,21 +517,23 @@ def render_change_map(start: Any, end: Any, dst: bool = False, projection: str =
     fig.text(0.5, 1 - (0.11 + spare / 4) / fh, f"Offsets changed between {single_instant(start):%d %B %Y} and "
              f"{om.when:%d %B %Y} "
              f"({'clocks in force' if dst else 'standard time'})", ha="center", va="center", fontsize=8)
-    cax = fig.add_axes((0.06, 0.42 / fh, 0.36, 0.07 / fh))
+    cax = fig.add_axes((0.05, 0.72 / fh, 0.36, 0.07 / fh))
     bar = Colorbar(cax, cmap=cm, norm=norm, orientation="horizontal", extend="both")
     ticks = np.arange(-2.0, 2.01, 1.0)
     bar.set_ticks(ticks, labels=[format_hours(t) for t in ticks])
-    bar.set_label("change of the UTC offset (h:mm); red: clocks moved forward", fontsize=5.5, labelpad=1.5)
-    cax.tick_params(labelsize=6, length=2)
-    lines = [f"{c.zone}: {format_offset(c.old)} -> {format_offset(c.new)}, {c.population / 1e6:.1f} M"
-             for c in found[:top]]
+    bar.set_label("change of the UTC offset (h:mm)\nred: clocks moved forward", fontsize=MIN_PT, labelpad=1.5)
+    cax.tick_params(labelsize=MIN_PT, length=2)
+    lines = [f"{c.zone.split('/')[-1].replace('_', ' ')}  {zone_label(c.old)} to {zone_label(c.new)}  "
+             f"{c.population / 1e6:.1f} M" for c in found[:top]]
     half = (len(lines) + 1) // 2
     for k, column in enumerate((lines[:half], lines[half:])):
-        fig.text(0.45 + 0.275 * k, 0.56 / fh, "\n".join(column), ha="left", va="top", fontsize=4.2)
+        fig.text(0.47 + 0.27 * k, 0.93 / fh, "\n".join(column), ha="left", va="top", fontsize=MIN_PT,
+                 linespacing=1.15)
     total_people = sum(c.population for c in found)
     total_area = sum(c.area_km2 for c in found)
-    fig.text(0.45, 0.12 / fh, f"{len(found)} zones changed: {total_people / 1e6:.1f} M people "
-             f"(GeoNames places of 500 or more), {total_area / 1e6:.2f} M km2 of land",
-             ha="left", va="bottom", fontsize=4.8)
-    fig.text(0.5, 0.03 / fh, attribution(), ha="center", va="bottom", fontsize=3.6, color="#444444")
+    fig.text(0.47, 0.26 / fh, f"{len(found)} zones changed: {total_people / 1e6:.1f} M people, "
+             f"{total_area / 1e6:.2f} M km2 of land\n(people: GeoNames places of 500 or more)",
+             ha="left", va="bottom", fontsize=MIN_PT, linespacing=1.1)
+    fig.text(0.5, 0.03 / fh, attribution(fw - 0.3), ha="center", va="bottom", fontsize=MIN_PT, color="#444444",
+             linespacing=1.1)
     return fig

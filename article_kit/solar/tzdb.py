@@ -165,7 +165,8 @@ def _standard_around(name: str, seconds: float, total: timedelta) -> timedelta |
 
     Python's ``dst()`` only *estimates* the saving (TZif files store the flag, not the amount) and
     gets it wrong where a zone changed its standard offset next to a DST season (America/Scoresbysund
-    in 2014: ``dst()`` says 2 h, the truth is 1 h). The nearest instants without DST before and
+    in 2014: ``dst()`` says 2 h, the truth is 1 h, with PyPI's tzdata from release 2023d on; 2023c
+    and older, and Debian's own build of 2025b, give 1 h). The nearest instants without DST before and
     after (sampled every 14 days) give candidate standard clocks; the one implying a saving in
     (0, 2] h nearest to 1 h wins, the earlier one on a tie. In Turkey's summer of 2016 the winter
     before (UTC+2, a 1 h saving) wins over the permanent UTC+3 adopted in September.

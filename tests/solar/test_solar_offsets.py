@@ -24,7 +24,19 @@ JUL = datetime(2015, 7, 1, 12, tzinfo=UTC)
 
 def test_tzdata_version_is_the_pinned_package():
     assert tzdb.TZDATA_VERSION == tzdata.IANA_VERSION
-    assert tzdb.TZDATA_VERSION >= "2025a"  # Scoresbysund moved to UTC-02:00 in tzdata 2024b
+    assert tzdb.TZDATA_VERSION >= "2025a"
+
+
+def test_zoneinfo_misreads_scoresbysund_with_this_tzdata():
+    # Python's dst() estimates the saving from neighbouring transitions. PyPI's tzdata from 2023d on
+    # (the release recording Ittoqqortoormiit's move to UTC-02:00 on 31 March 2024) makes it say 2 h
+    # for the summer of 2014, when the truth is 1 h (UTC+00:00 against standard UTC-01:00); with 2023c
+    # and earlier, or Debian's own TZif build of 2025b, dst() says 1 h. Our standard offset does not
+    # depend on it.
+    local = datetime(2014, 7, 1, 12, tzinfo=UTC).astimezone(tzdb.get_zone("America/Scoresbysund"))
+    assert tzdb.TZDATA_VERSION >= "2023d"
+    assert (local.utcoffset(), local.dst()) == (timedelta(0), timedelta(hours=2))
+    assert utc_offset("America/Scoresbysund", datetime(2014, 7, 1, 12, tzinfo=UTC), dst=False) == -1.0
 
 
 def test_zones_come_from_the_package_not_the_tzpath(tmp_path):

@@ -84,3 +84,19 @@ def test_scenario_cycle_and_unknown_uninhabited(tmp_path):
 def test_missing_file(tmp_path):
     with pytest.raises(InputError, match="cannot read overrides"):
         load_scenarios(tmp_path / "none.toml")
+
+
+@pytest.mark.parametrize("place, lat, lon, zone, hours", [
+    ("Sukhumi", 43.0015, 41.0234, "Asia/Tbilisi", 4.0),       # Abkhazia: Moscow time (+3) on the article's map
+    ("Tskhinvali", 42.2276, 43.9686, "Asia/Tbilisi", 4.0),    # South Ossetia: likewise
+    ("Donetsk", 48.0159, 37.8029, "Europe/Kyiv", 2.0),        # held areas of the Donbas: likewise
+    ("Simferopol", 44.952, 34.102, "Europe/Simferopol", 3.0),  # Crimea: Moscow time, a zone of its own
+])
+def test_legal_scenario_is_not_the_articles_map(place, lat, lon, zone, hours):
+    # no territory exists for Abkhazia, South Ossetia or the Donbas in the shipped data, so the legal
+    # scenario cannot move them to Moscow time as the article's map does; it must not claim to
+    from article_kit.solar import zone_at
+
+    assert zone_at(lat, lon) == zone
+    assert scenario("legal").offset(zone, datetime(2015, 6, 1, 12, tzinfo=timezone.utc), dst=False) == hours
+    assert "article" not in scenario("legal").description

@@ -53,7 +53,7 @@ def test_render_map_figure():
     placed = fig.label_placement
     assert placed.overlaps_after < placed.overlaps_before
     texts = {t.get_text() for ax in fig.axes for t in ax.texts}
-    assert {"UTC+05:45", "UTC+05:30", "UTC+08:00"} <= texts
+    assert {"+4:30", "+5:30", "+8"} <= texts
     assert any("GeoNames (CC BY 4.0)" in t.get_text() for t in fig.texts)
     # the map fills the figure's width (less 0.05 in margins) at the full latitude range
     ax = fig.axes[0]
@@ -61,9 +61,9 @@ def test_render_map_figure():
 
 
 @pytest.mark.parametrize("text, lon, lat", [
-    ("UTC+05:45", 84.1, 28.4),      # Nepal (Kathmandu 85.3 E 27.7 N)
-    ("UTC+04:30", 66.0, 33.9),      # Afghanistan
-    ("UTC+05:30", 79.0, 22.0),      # India
+    ("+5:45", 84.1, 28.4),      # Nepal (Kathmandu 85.3 E 27.7 N)
+    ("+4:30", 66.0, 33.9),      # Afghanistan
+    ("+5:30", 79.0, 22.0),      # India
 ])
 def test_zone_labels_stay_on_their_zone(text, lon, lat):
     # before label placement priced leaving the region, +05:45 landed over China and +04:30 over
@@ -86,7 +86,8 @@ def test_zone_labels_stay_on_their_zone(text, lon, lat):
 def test_render_change_map_lists_moscow():
     fig = render_change_map(datetime(2014, 10, 25, 12, tzinfo=timezone.utc),
                             datetime(2014, 10, 27, 12, tzinfo=timezone.utc), res=0.5, dpi=40)
-    assert any("Europe/Moscow: UTC+04:00 -> UTC+03:00" in t.get_text() for t in fig.texts)
+    assert any("Moscow  +4 to +3" in t.get_text() for t in fig.texts)
+    assert min(t.get_fontsize() for t in fig.texts) >= 6.0
 
 
 @pytest.mark.parametrize("kwargs, field", [
@@ -97,6 +98,27 @@ def test_render_change_map_lists_moscow():
 def test_render_map_bad_arguments(kwargs, field):
     with pytest.raises(InputError, match=f"field '{field}'"):
         render_map(JAN, res=2.0, dpi=20, show_labels=False, **kwargs)
+
+
+def test_print_sizes_of_the_map():
+    # at print size every text is 6 pt or more and every line 0.25 pt or more (issue 12: the labels
+    # were 3.6 pt and the coastlines 0.2 pt); the export's preflight reads the same back from the PDF
+    from matplotlib.collections import LineCollection
+
+    fig = render_map(JAN, res=1.0, dpi=40)
+    texts = [t for t in fig.findobj(lambda a: hasattr(a, "get_fontsize") and hasattr(a, "get_text"))
+             if t.get_text().strip()]
+    assert texts and min(t.get_fontsize() for t in texts) >= 6.0
+    widths = [w for c in fig.findobj(LineCollection) for w in c.get_linewidths()]
+    assert widths and min(widths) >= 0.25
+    assert len(fig.texts[-1].get_text().splitlines()) == 2   # the credits wrapped, not shrunk
+
+
+def test_zone_label_by_hand():
+    from article_kit.solar.render import zone_label
+
+    assert [zone_label(h) for h in (8.0, 5.75, -3.5, 0.0, -9.5, 12.75)] == \
+        ["+8", "+5:45", "-3:30", "+0", "-9:30", "+12:45"]
 
 
 def test_format_hours():
