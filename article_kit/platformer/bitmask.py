@@ -16,10 +16,12 @@ Each frame (:meth:`BitmaskSim.step`), after the controller has set the speeds (a
 
 1. The integrator gives the whole-pixel delta for each axis; the axis with the larger absolute delta
    is stepped first.
-2. Horizontal: the hitbox is raised by up to ``CLIMB`` = 3 px (less if the ceiling is closer: the
-   article's fixed 3 px would forbid walking through a corridor exactly as tall as the character),
-   the columns ahead are scanned, the box moves, then it drops back and rises only as far as needed
-   (0-3 px) to stand on the slope. If it still overlaps anything, the horizontal move is undone.
+2. Horizontal: the hitbox is raised by up to ``CLIMB`` = 3 px (less if the ceiling above it is
+   closer), the columns ahead are scanned, the box moves, then it drops back and rises only as far as
+   needed (0-3 px) to stand on the slope. If it still overlaps anything, the horizontal move is undone.
+   When the raised box is stopped short, the scan is repeated with the smaller lifts (0, 1, 2 px) and
+   the furthest one wins: the article's fixed 3 px would keep the character out of any corridor less
+   than 3 px taller than itself, because the raised box hits the corridor's ceiling ahead.
    Walking downhill, a character that stood on the ground follows the floor down by up to 3 px (our
    addition, so that going down a slope does not turn into a series of tiny falls).
 3. Vertical: scan the rows ahead (one-way surfaces only count when moving down from entirely above,
@@ -301,6 +303,18 @@ class BitmaskSim:
             mx = m.free_right(L + W, T - climb, B - climb, n)
         else:
             mx = -m.free_left(L, T - climb, B - climb, -n)
+        if mx != n and climb:
+            # Blocked with the full lift. Unless the blocking column is solid in the rows every lift
+            # shares (a wall), the headroom that matters is the one over the columns ahead (a low
+            # corridor): try the smaller lifts and keep the one that goes furthest.
+            wall = L + W + mx if n > 0 else L + mx - 1
+            if not m.overlaps(wall, T, wall + 1, B - climb):
+                for lift in range(climb):
+                    reach = self._reach(L, T, B, n, lift)
+                    if abs(reach) > abs(mx):
+                        mx = reach
+                        if mx == n:
+                            break
         if not mx:
             return 0, 0
         L2 = L + mx
@@ -314,6 +328,12 @@ class BitmaskSim:
             if k == -(CLIMB + 1):
                 k = 0                      # no floor within reach: walk off and fall
         return mx, -k
+
+    def _reach(self, L: int, T: int, B: int, n: int, lift: int) -> int:
+        """Signed pixels (up to ``n``) the box [L, L+W) x [T, B) raised by ``lift`` can move sideways."""
+        if n > 0:
+            return self.mask.free_right(L + self.W, T - lift, B - lift, n)
+        return -self.mask.free_left(L, T - lift, B - lift, -n)
 
     @property
     def grounded(self) -> bool:

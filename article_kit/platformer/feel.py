@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from article_kit.platformer.params import DT, Input, Params
 
 
@@ -213,6 +215,21 @@ class RemainderAxis:
 
     def stop(self) -> None:
         self.rem = 0.0
+
+
+def float_walk(start: float, step: float, frames: int, dtype: type = np.float64) -> float:
+    """Position after adding ``step`` px to ``start`` once per frame for ``frames`` frames, rounding
+    every sum to ``dtype`` (article, "Smoother movement": a float position loses precision far
+    from the origin). Each addition is rounded to the spacing of floats near the
+    position, so the error grows with the distance from the origin: from 0, sixty steps of 37/60 give
+    37.00000000000002 in float64; from 32 they give 68.99999999999997, whose floor is one pixel short.
+    In float32 at x = 2**22 (spacing 0.5 px) the same steps walk 30 px, at 2**23 (1 px) 60 px, and at
+    2**24 (2 px) the character cannot move at all."""
+    x = dtype(start)
+    d = dtype(step)
+    for _ in range(frames):
+        x = dtype(x + d)
+    return float(x)
 
 
 Axis = FloatAxis | FixedAxis | RemainderAxis

@@ -68,41 +68,79 @@ def plot_slope_tiles() -> Figure:
     return fig
 
 
-#: (label, parameter changes, script after a 20-frame run-up to the right) for each jump-control option.
-JUMPS: list[tuple[str, dict, list[tuple[str, int]]]] = [
-    ("impulse only: steering left does nothing", dict(air_control=False), [("RJ", 18), ("LJ", 50)]),
-    ("aerial acceleration: steering left", dict(), [("RJ", 18), ("LJ", 50)]),
-    ("ascent control: jump held", dict(), [("RJ", 30), ("R", 38)]),
-    ("ascent control: jump tapped", dict(), [("RJ", 1), ("R", 67)]),
-    ("ascent by a fading extra impulse, held", dict(ascent_mode="impulse"), [("RJ", 30), ("R", 38)]),
-    ("double jump (second press at the apex)", dict(max_jumps=2), [("RJ", 18), ("R", 2), ("RJ", 18), ("R", 40)]),
+#: Frames of the run-up to the right before every jump of :data:`JUMPS`.
+RUN_UP = 20
+#: (panel, label, parameter changes, script after the run-up) for each jump-control option. Panel
+#: "steer": what the player can do sideways once airborne; panel "height": how the jump's height is
+#: controlled (right held throughout).
+JUMPS: list[tuple[str, str, dict, list[tuple[str, int]]]] = [
+    ("steer", "impulse only, right released after take-off", dict(air_control=False),
+     [("RJ", 1), ("J", 29), ("", 60)]),
+    ("steer", "aerial acceleration, right released", dict(), [("RJ", 1), ("J", 29), ("", 60)]),
+    ("steer", "aerial acceleration, steering left", dict(), [("RJ", 1), ("LJ", 29), ("L", 60)]),
+    ("height", "ascent control: jump held", dict(), [("RJ", 30), ("R", 60)]),
+    ("height", "ascent control: jump tapped", dict(), [("RJ", 1), ("R", 89)]),
+    ("height", "fading extra impulse, jump held", dict(ascent_mode="impulse"), [("RJ", 30), ("R", 60)]),
+    ("height", "double jump (second press at the apex)", dict(max_jumps=2),
+     [("RJ", 18), ("R", 2), ("RJ", 18), ("R", 60)]),
 ]
 
+OPEN_GROUND = "\n".join(["." * 40] * 12 + ["@" + "." * 39] + ["#" * 40]) + "\n"
 
-def jump_arcs() -> dict[str, np.ndarray]:
-    """(x, height) arcs in px of type 2 on open ground after the same 20-frame run-up, one per
-    entry of :data:`JUMPS`."""
-    open_ = "\n".join(["." * 40] * 12 + ["@" + "." * 39] + ["#" * 40]) + "\n"
-    out = {}
-    for name, changes, tail in JUMPS:
-        t = simulate("smooth", open_, script(("R", 20), *tail), Params(**changes))
-        out[name] = np.stack([t.x - t.x[20], t.y[0] - t.y])[:, 20:]
-    return out
+
+def jump_arc(params: Params, tail: list[tuple[str, int]], kind: str = "smooth") -> np.ndarray:
+    """(x, height) in px of one jump on open ground after the :data:`RUN_UP`, from take-off to the
+    first frame back on the ground (so the walk after landing is not part of the arc)."""
+    t = simulate(kind, OPEN_GROUND, script(("R", RUN_UP), *tail), params)
+    arc = np.stack([t.x - t.x[RUN_UP], t.y[RUN_UP] - t.y])[:, RUN_UP:]
+    up = np.flatnonzero(arc[1] > 0)
+    if up.size:
+        down = np.flatnonzero(arc[1, up[0]:] <= 0)
+        if down.size:
+            arc = arc[:, :up[0] + down[0] + 1]
+    return arc
+
+
+def jump_arcs(params: Params | None = None, kind: str = "smooth") -> dict[str, np.ndarray]:
+    """The arc of every entry of :data:`JUMPS` (type ``kind``, ``params`` plus each entry's changes)."""
+    base = Params() if params is None else params
+    return {name: jump_arc(base.with_(**changes), tail, kind) for _, name, changes, tail in JUMPS}
+
+
+#: Markers put on the arcs (every few frames) so that arcs that share a stretch stay apart, and
+#: colours without the palette's pale yellow.
+_MARKS = ["o", "s", "^", "v", "D", "x", "+"]
+_COLOURS = [C[n] for n in ("blue", "orange", "green", "red", "purple", "sky", "black")]
+
+
+def draw_jump_arcs(axes: list[Axes], arcs: dict[str, np.ndarray]) -> None:
+    """The arcs of :data:`JUMPS` on two axes (steering, height), each with its own line style and
+    marker, legends below the curves."""
+    panels = {"steer": axes[0], "height": axes[1]}
+    for i, (panel, name, _, _) in enumerate(JUMPS):
+        x, h = arcs[name]
+        ax = panels[panel]
+        ax.plot(x / 16, h / 16, color=_COLOURS[i], ls=style.LINESTYLES[i], lw=1.1, marker=_MARKS[i],
+                ms=3, markevery=6, mfc="white", mew=0.7, label=name)
+    axes[0].set_title("steering once airborne", fontsize=9)
+    axes[1].set_title("controlling the height (right held)", fontsize=9)
+    for ax in axes:
+        ax.set_xlabel("distance from take-off (tiles)")
+        ax.grid(alpha=0.3)
+        ax.set_ylim(0, None)
+        ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=1, handlelength=3.2)
+    axes[0].set_ylabel("height (tiles)")
 
 
 @register_figure("platformer", "jump_arcs", size="two_column",
-                 caption="Jump arcs of the same run-up under each jump-control option (type 2, default "
-                         "parameters): impulse alone keeps the take-off speed; aerial acceleration lets the "
-                         "player steer back; ascent control makes the height depend on how long jump is held; "
-                         "a second press in the air gives a double jump.")
+                 caption="Jump arcs after the same run-up to the right (type 2, default parameters), from "
+                         "take-off to landing. Left: with impulse only the take-off speed is kept whatever the "
+                         "player presses; aerial acceleration lets the player brake or steer back. Right: with "
+                         "ascent control the height depends on how long jump is held; a second press at the "
+                         "apex gives a double jump, which shares the first jump's rise. Markers every 6 frames.")
 def plot_jump_arcs() -> Figure:
-    fig, ax = style.figure("two_column")
-    for name, (x, h) in jump_arcs().items():
-        ax.plot(x / 16, h / 16, label=name)
-    ax.set_xlabel("horizontal distance from take-off (tiles)")
-    ax.set_ylabel("height (tiles)")
-    ax.legend(fontsize=6, loc="upper right")
-    ax.grid(alpha=0.3)
+    fig, axes = style.figure("two_column", 1, 2, sharey=True)
+    draw_jump_arcs(list(axes), jump_arcs())
     return fig
 
 
@@ -160,3 +198,34 @@ def plot_level_by_type() -> Figure:
     fig.supylabel("y (px)", fontsize=7)
     fig.get_layout_engine().set(h_pad=0.01, hspace=0.0)
     return fig
+
+
+#: What each registered figure shows, for its alt text in the notebook.
+ALT: dict[str, str] = {
+    "slope_tiles": "Twelve small 16 by 16 pixel tiles in two rows, each with its solid pixels in grey under a "
+                   "red floor line: the 4:1 ramp pieces a to d and the 2:1 pieces e and f falling to the right, "
+                   "then their mirror images, each titled with its two edge heights.",
+    "speed_curves": "Two step plots of speed in tiles per second against time over two seconds, one per "
+                    "acceleration method, each with the low, mid and high presets: with adding acceleration the "
+                    "speed ramps up in straight lines to 6 tiles per second and back down to zero after the "
+                    "release at one second; with weighted averaging it rises and falls along curves that "
+                    "flatten near the target.",
+    "jump_arcs": "Two panels of jump arcs, height in tiles against distance from take-off. Left: the impulse-only "
+                 "jump flies 3.5 tiles forward, while aerial acceleration with right released stops after under "
+                 "one tile and drops almost straight down, and steering left lands slightly behind the take-off "
+                 "point. Right: a held jump peaks near 4 tiles, a tapped one near 1.4, the fading extra impulse "
+                 "near 2.5, and the double jump rises again from the first apex to about 7 tiles.",
+    "level_by_type": "Four copies of the demo level stacked vertically, one per movement type, each with the "
+                     "path of the character drawn over the tiles, dots every 6 frames and hitbox outlines every 30 "
+                     "frames; types 2, 3 and 4 follow almost the same path to the far wall, type 1 moves in "
+                     "tile-sized steps and ends in the second pit.",
+}
+
+
+def show(name: str, number: str, width: int | None = None) -> object:
+    """Registered figure ``name`` as notebook Figure ``number``, with its registered caption and alt text."""
+    from article_kit import export
+    from article_kit.display import figure
+
+    entry = next(e for e in export.figures("platformer") if e.name == name)
+    return figure(entry.draw(), number, entry.caption, ALT[name], name=f"platformer/{name}", width=width)

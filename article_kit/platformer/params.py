@@ -60,6 +60,44 @@ def script(*parts: tuple[str, int]) -> list[Input]:
     return as_inputs([letters for letters, n in parts for _ in range(int(n))])
 
 
+def _letters(inp: Input) -> str:
+    return "".join(ch for ch, on in zip("LRUDJ", inp) if on) or "."
+
+
+def input_text(inputs: Iterable[Input | str | Sequence[bool]]) -> str:
+    """Inputs as run-length text: ``"R*58 RJ*18 .*30"`` (letters held, ``*`` frames; ``.`` = none;
+    a token without ``*`` is one frame). :func:`parse_input_text` reads it back exactly."""
+    tokens: list[str] = []
+    last, n = None, 0
+    for inp in as_inputs(inputs):
+        if inp == last:
+            n += 1
+            continue
+        if last is not None:
+            tokens.append(_letters(last) + (f"*{n}" if n > 1 else ""))
+        last, n = inp, 1
+    if last is not None:
+        tokens.append(_letters(last) + (f"*{n}" if n > 1 else ""))
+    return " ".join(tokens)
+
+
+def parse_input_text(text: str, source: str = "inputs") -> list[Input]:
+    """The frames of run-length input text (see :func:`input_text`); errors name the token."""
+    out: list[Input] = []
+    for k, token in enumerate(text.split(), start=1):
+        letters, star, count = token.partition("*")
+        if star and not (count.isdigit() and int(count) > 0):
+            raise InputError(f"token {k}: a repeat count is a whole number > 0", file=source, field="inputs",
+                             value=token)
+        try:
+            inp = Input.parse(letters)
+        except InputError:
+            raise InputError(f"token {k}: inputs are letters L R U D J or '.'", file=source, field="inputs",
+                             value=token) from None
+        out.extend([inp] * (int(count) if star else 1))
+    return out
+
+
 ACCEL_METHODS = ("average", "add")
 INTEGRATORS = ("float", "fixed", "remainder")
 ASCENT_MODES = ("gravity", "impulse")

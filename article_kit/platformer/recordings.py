@@ -7,11 +7,16 @@ Entities, in pixel coordinates (y down, as the level):
   line strips of the slope floors): the geometry, logged once;
 - ``character/hitbox`` (a box per frame) and ``character/velocity`` (an arrow from the hitbox centre,
   the speed in px/s drawn over 1/10 s);
+- ``character/path`` (static): the line the hitbox centre follows over the whole run;
 - ``speed/vx``, ``speed/vy``: the speed in px/s as scalar series; ``state/grounded``: 1 on the ground.
+
+The blueprint (:func:`layout`) shows the level with the path and the hitbox beside the speed and
+ground-contact plots, playing at 60 frames a second (real time).
 """
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -22,9 +27,31 @@ from article_kit.platformer.params import DT
 from article_kit.platformer.scenarios import DEMO_SCRIPT, demo_level
 from article_kit.platformer.simulate import KINDS, TYPE_NUMBER, simulate
 from article_kit.platformer.trajectory import Trajectory
-from article_kit.recording import open_recording
+from article_kit.recording import blueprint, open_recording
+
+if TYPE_CHECKING:
+    import rerun.blueprint as rrb
 
 _RGB = {k: tuple(int(v[i:i + 2], 16) for i in (1, 3, 5)) for k, v in style.COLORS.items()}
+
+
+LEVEL_VIEW = "Level, path and hitbox (px)"
+SPEED_VIEW = "Speed (px/s)"
+STATE_VIEW = "On the ground (1) or in the air (0)"
+
+
+def layout(level: Level) -> rrb.Blueprint:
+    """The layout of a run on ``level``: the level beside the speed and ground-contact plots."""
+    import rerun.blueprint as rrb
+
+    bounds = rrb.VisualBounds2D(x_range=[0.0, float(level.width_px)], y_range=[0.0, float(level.height_px)])
+    return blueprint(rrb.Horizontal(
+        rrb.Spatial2DView(origin="/", contents=["/level/**", "/character/**"], name=LEVEL_VIEW,
+                          visual_bounds=bounds),
+        rrb.Vertical(rrb.TimeSeriesView(origin="/speed", name=SPEED_VIEW),
+                     rrb.TimeSeriesView(origin="/state", name=STATE_VIEW,
+                                        axis_y=rrb.ScalarAxis(range=(-0.1, 1.1))), row_shares=[2, 1]),
+        column_shares=[3, 2]), timeline="frame", fps=1 / DT)
 
 
 def _tiles(level: Level, kind: int) -> tuple[np.ndarray, np.ndarray]:
@@ -58,11 +85,14 @@ def record_run(path: Path, kind: str, t: Trajectory) -> Path:
 
     color = style.PALETTE[KINDS.index(kind)]
     rgb = tuple(int(color[i:i + 2], 16) for i in (1, 3, 5))
-    with open_recording(path, f"article_kit/platformer_{kind}") as rec:
+    boxes = t.boxes()
+    with open_recording(path, f"article_kit/platformer_{kind}", layout(t.level)) as rec:
         log_level(rec, t.level)
         rec.log("speed/vx", rr.SeriesLines(names="vx (px/s)", colors=_RGB["blue"]), static=True)
         rec.log("speed/vy", rr.SeriesLines(names="vy (px/s)", colors=_RGB["red"]), static=True)
-        boxes = t.boxes()
+        rec.log("state/grounded", rr.SeriesLines(names="grounded", colors=_RGB["green"]), static=True)
+        centres = np.c_[(boxes[:, 0] + boxes[:, 2]) / 2, (boxes[:, 1] + boxes[:, 3]) / 2]
+        rec.log("character/path", rr.LineStrips2D([centres], colors=rgb), static=True)
         for k in range(len(t)):
             rec.set_time("frame", sequence=k)
             rec.set_time("time", duration=k * DT)

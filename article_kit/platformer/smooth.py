@@ -85,18 +85,18 @@ class SmoothSim:
         r0, r1 = (B - self.H) // ts, (B - 1) // ts
         limit = n
         if n > 0:
-            front = L + W
-            for c in range(front // ts, (front + n - 1) // ts + 1):
+            front = L + W                              # the forward-facing edge
+            for c in range(front // ts, (front + n - 1) // ts + 1):   # tile columns ahead, nearest first
                 hit = False
                 for r in range(r0, r1 + 1):
                     k = K[r + 1][c + 1] if -1 <= r <= len(self.rows) and -1 <= c <= len(self.rows[0]) else SOLID
                     if k == SOLID:
-                        if r != ignore_row:
+                        if r != ignore_row:            # not the solid tile joining the slope underfoot
                             hit = True
                             break
                     elif k == SLOPE and c * ts >= front:      # a slope it is already inside is not ahead
                         fl, fr = self.F[r, c]
-                        if fl < fr and B > r * ts + fl:
+                        if fl < fr and B > r * ts + fl:          # its near (left) edge is the taller one
                             hit = True
                             break
                 if hit:
@@ -129,19 +129,21 @@ class SmoothSim:
         return limit
 
     def _sweep_down(self, L: int, B: int, n: int, B0: int, drop: bool) -> int:
+        """Pixels (up to ``n``) the box [L, L+W) with its feet at B can fall before it lands; ``B0`` is
+        where the feet were before this frame (for one-way tiles), ``drop`` ignores one-way tiles."""
         ts, K, W = self.ts, self.K, self.W
-        cx = L + W // 2
+        cx = L + W // 2                                # the bottom-centre pixel's column
         cc = cx // ts
-        c0, c1 = L // ts, (L + W - 1) // ts
+        c0, c1 = L // ts, (L + W - 1) // ts            # the tile columns the box spans
         limit = n
         nrows, ncols = len(self.rows), len(self.rows[0])
-        for r in range((B - 1) // ts, (B + n) // ts + 1):
+        for r in range((B - 1) // ts, (B + n) // ts + 1):   # tile rows ahead, nearest first
             if r > nrows or c0 < -1 or c1 > ncols:
                 limit = min(limit, max(r * ts - B, 0))
                 break
             row = K[r + 1]
-            best = None
-            if row[cc + 1] == SLOPE:
+            best = None                                # the nearest floor y in this row, at or below B
+            if row[cc + 1] == SLOPE:                   # a slope under the centre wins over its row
                 s = self._slope_floor(r, cc, cx - cc * ts)
                 if s >= B:
                     best = s
@@ -152,10 +154,10 @@ class SmoothSim:
                         continue
                     if k == SOLID:
                         s = r * ts
-                    elif k == SLOPE:
+                    elif k == SLOPE:                   # a slope beside the centre: its nearest edge
                         s = self._slope_floor(r, c, ts - 1 if c < cc else 0)
                     elif not drop and self._is_top(c, r, k) and r * ts >= B0:
-                        s = r * ts
+                        s = r * ts                     # one-way: only if the feet started above it
                     else:
                         continue
                     if s >= B and (best is None or s < best):

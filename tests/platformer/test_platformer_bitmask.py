@@ -124,3 +124,27 @@ def test_scans_match_a_brute_force_count(x, y, w, h, n, seed):
     assert m.free_down(x, x + w, y + h, n, None) == brute(0, 1)
     assert m.free_up(x, x + w, y, n) == brute(0, -1)
     assert m.overlaps(x, y, x + w, y + h) == blocked(x, y, x + w, y + h)
+
+
+@pytest.mark.parametrize("tall", [32, 33, 34, 35])
+def test_enters_a_low_corridor_from_open_ground(tall):
+    # Open ground, then a corridor whose ceiling is `tall` px above the floor from x = 100 on. With the
+    # article's fixed 3-px lift the raised box hits the corridor's ceiling for tall < 35 and stops with
+    # its right edge at x = 100 (x = 92); the lift is limited by the headroom over the columns ahead.
+    t = run(flat(lambda s: s.__setitem__((slice(0, 80 - tall), slice(100, W)), True)), script(("R", 120)))
+    assert t.x[-1] == W - 8 and t.y[-1] == 80                # walked through to the far wall
+    assert bool(t.grounded.all())
+
+
+def test_a_corridor_lower_than_the_hitbox_stays_closed():
+    t = run(flat(lambda s: s.__setitem__((slice(0, 80 - 31), slice(100, W)), True)), script(("R", 120)))
+    assert t.x[-1] == 100 - 8 and t.y[-1] == 80
+
+
+def test_climbs_a_3px_step_inside_a_corridor_with_room_for_it():
+    # A corridor 35 px tall with a 3-px step in its floor: the lift still climbs it.
+    def shape(s):
+        s[:80 - 35, 60:] = True
+        s[77:80, 100:] = True
+    t = run(flat(shape), script(("R", 120)))
+    assert t.x[-1] == W - 8 and t.y[-1] == 77

@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 
 from article_kit.errors import InputError
 from article_kit.platformer import Params, accelerate_add, accelerate_average, preset, script, simulate
-from article_kit.platformer.feel import FixedAxis, FloatAxis, RemainderAxis
+from article_kit.platformer.feel import FixedAxis, FloatAxis, RemainderAxis, float_walk
 
 OPEN = "\n".join(["." * 40] * 9 + ["..@" + "." * 37] + ["#" * 40]) + "\n"
 
@@ -117,12 +117,26 @@ def test_remainder_integrator_never_loses_sub_pixel_movement(v, frames):
     assert abs(ax.pixel + ax.rem - exact) < 1e-6
 
 
-@pytest.mark.parametrize("axis", [FloatAxis(0), FixedAxis(0, 8), RemainderAxis(0)])
-def test_three_integrators_agree_on_slow_walks(axis):
+@pytest.mark.parametrize("start", [0, 32])
+@pytest.mark.parametrize("make,walked", [(FloatAxis, {0: 37, 32: 36}), (lambda x: FixedAxis(x, 8), {0: 37, 32: 37}),
+                                         (RemainderAxis, {0: 37, 32: 37})])
+def test_slow_walk_by_integrator_and_start(make, walked, start):
+    # 60 frames at 37/60 px per frame: the float position's floor is one pixel short from x = 32 only
+    axis = make(start)
     for _ in range(60):
         n = axis.request(37 / 60)
         axis.commit(n, n)
-    assert axis.pixel == 37 or (isinstance(axis, FloatAxis) and axis.pixel == 36)
+    assert axis.pixel - start == walked[start]
+
+
+def test_float_sums_of_37_60_depend_on_where_they_start():
+    assert float_walk(0, 37 / 60, 60) == 37.00000000000002          # a hair over 37 from the origin
+    assert float_walk(32, 37 / 60, 60) == 68.99999999999997         # a hair under 69 from x = 32
+    assert float_walk(0, 37 / 60, 60, np.float32) == pytest.approx(36.9999885559082, abs=1e-12)
+    # far from the origin a float32 position walks the wrong distance, or not at all (the article's
+    # warning about precision far from (0, 0))
+    assert [float_walk(2.0 ** k, 37 / 60, 60, np.float32) - 2.0 ** k for k in (20, 22, 23, 24)] == [37.5, 30, 60, 0]
+    assert float_walk(2.0 ** 24, 37 / 60, 60) - 2.0 ** 24 == pytest.approx(37, abs=1e-6)  # a double still walks
 
 
 @pytest.mark.parametrize("kind", ["smooth", "bitmask"])
@@ -147,3 +161,21 @@ def test_params_reject_bad_values():
         Params(gravity=-1)
     with pytest.raises(InputError, match="unknown parameter"):
         Params().with_(speed=3)
+
+
+def test_fixed_point_beats_float32_beyond_2_15():
+    # the article: fixed point is "less precise than float"; with 8 fractional bits (1/256 px) that holds
+    # only below x = 2**15, where a float32's spacing is 2**-8 px
+    assert np.spacing(np.float32(2 ** 15)) == 2.0 ** -8
+    assert np.spacing(np.float32(2 ** 15 - 1)) == 2.0 ** -9
+    assert np.spacing(np.float32(2 ** 20)) == 2.0 ** -3                 # 1/8 px: 32 times coarser than fixed
+
+
+def test_remainder_truncates_negative_moves():
+    axis = RemainderAxis(10)
+    n = axis.request(-0.6)
+    axis.commit(n, n)
+    assert (n, axis.pixel, axis.rem) == (0, 10, -0.6)
+    n = axis.request(-0.6)
+    axis.commit(n, n)
+    assert (n, axis.pixel) == (-1, 9) and axis.rem == pytest.approx(-0.2)

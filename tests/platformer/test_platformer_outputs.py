@@ -1,9 +1,10 @@
 """Figures and recordings: registered, drawn at their size, recordings hold the run frame by frame."""
+import numpy as np
 import pytest
 
 from article_kit import export, style
 from article_kit.platformer import simulate
-from article_kit.platformer.figures import jump_arcs, speed_curves
+from article_kit.platformer.figures import JUMPS, jump_arcs, speed_curves
 from article_kit.platformer.recordings import record_run
 from article_kit.platformer.scenarios import DEMO_SCRIPT, demo_level, demo_runs
 from article_kit.recording import read
@@ -52,7 +53,35 @@ def test_speed_curves_and_jump_arcs_have_the_expected_shape():
     tapped = arcs["ascent control: jump tapped"][1].max()
     double = arcs["double jump (second press at the apex)"][1].max()
     assert tapped < held < double and 3.5 * 16 <= held <= 5 * 16
-    # in the air, impulse only ignores the steering: its arc is the held jump's, until it lands
-    imp, steer = arcs["impulse only: steering left does nothing"], arcs["aerial acceleration: steering left"]
-    assert (imp[:, :30] == arcs["ascent control: jump held"][:, :30]).all()
-    assert steer[0, 40] < imp[0, 40] - 16
+    imp = arcs["impulse only, right released after take-off"]
+    brake = arcs["aerial acceleration, right released"]
+    steer = arcs["aerial acceleration, steering left"]
+    # impulse only keeps the take-off speed, 96 px/s: 35 frames in the air carry it 56 px
+    assert imp[0, -1] == 56 and len(imp[0]) == 36
+    # aerial acceleration brakes at 360 px/s^2: 96 px/s is gone in 16 frames, after 14 px
+    assert brake[0, -1] == 14 and steer[0, -1] < 0
+
+
+def test_every_jump_arc_ends_at_landing_and_no_arc_hides_another():
+    arcs = jump_arcs()
+    for name, (x, h) in arcs.items():
+        assert h[0] == 0 and h[-1] <= 0 and (h[1:-1] > 0).all(), name     # take-off to landing, nothing more
+        assert x.min() > -16, name                                          # no walk back along the ground
+    for panel in ("steer", "height"):                                       # the curves drawn together
+        names = [name for where, name, _, _ in JUMPS if where == panel]
+        for i, a in enumerate(names):
+            for b in names[i + 1:]:
+                n = min(arcs[a].shape[1], arcs[b].shape[1])
+                assert np.abs(arcs[a][:, :n] - arcs[b][:, :n]).max() >= 8, (a, b)
+
+
+def test_errata_table_groups_by_kind_and_marks_the_wrong_words():
+    from article_kit.platformer.errata import ERRATA, KINDS, errata_table
+
+    t = errata_table()
+    assert len(t.rows) == len(ERRATA) == 13
+    kinds = [r[0] for r in t.rows]
+    assert kinds == sorted(kinds, key=KINDS.index)
+    assert t.marked == {(i, 2) for i, k in enumerate(kinds) if k in ("misprint", "bug in a listing")}
+    assert len(t.marked) == 6
+    assert any("32-34 px" in r[3] for r in t.rows)
