@@ -8,19 +8,40 @@ One timeline, ``month`` (a sequence: 0 is the start of development). Entities:
   paid on delivery (development, fixed costs, CM invoice, duties and freight, selling costs, revenue);
 - ``log``: a text line at the months where something changes (development ends, the CM is paid,
   the cash position bottoms out).
+
+The blueprint (:func:`layout`) puts the nine cumulative-cash curves on one plot above the monthly
+flows and the log, playing four months a second.
 """
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from article_kit.export import register_recording
-from article_kit.recording import open_recording
+from article_kit.recording import blueprint, open_recording
 
 from .cashflow import cash_flow
 from .inputs import bolt_o_phones
 from .model import Product
 
+if TYPE_CHECKING:
+    import rerun.blueprint as rrb
+
 TERMS = (0, 90, 120)
+CASH_VIEW = "Cumulative cash (USD) per channel and CM payment terms"
+FLOWS_VIEW = "Monthly cash flows (USD), direct channel paid on delivery"
+LOG_VIEW = "What happens when"
+
+
+def layout() -> rrb.Blueprint:
+    """The cash-flow layout: all cash curves above, the direct channel's flows and the log below."""
+    import rerun.blueprint as rrb
+
+    return blueprint(rrb.Vertical(
+        rrb.TimeSeriesView(origin="/cash", name=CASH_VIEW),
+        rrb.Horizontal(rrb.TimeSeriesView(origin="/flows", name=FLOWS_VIEW),
+                       rrb.TextLogView(origin="/log", name=LOG_VIEW), column_shares=[3, 2]),
+        row_shares=[3, 2]), timeline="month", fps=4)
 
 
 def slug(text: str) -> str:
@@ -39,7 +60,7 @@ def record_cash_flow(path: Path, model: Product | None = None) -> Path:
     flows = {(ch, days): cash_flow(m, ch, days) for ch in m.channel_specs for days in TERMS}
     detail = flows["direct", 0]
     dev_months = int(round(float(m.values["development.months"])))
-    with open_recording(path, "article_kit/hardware_cash_flow") as rec:
+    with open_recording(path, "article_kit/hardware_cash_flow", layout()) as rec:
         for (ch, days), cf in flows.items():
             rec.log(f"cash/{ch}/net{days}", rr.SeriesLines(names=f"{ch}, net {days}"), static=True)
         horizon = max(len(cf.months) for cf in flows.values())

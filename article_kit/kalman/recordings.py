@@ -10,11 +10,20 @@
   in the (position - truth, velocity) plane so the picture stays centred while the robot drives.
 
 ``kalman_landmark`` (the extended filter's example, timeline ``frame``): ``world/landmark``,
-``world/truth``, ``world/estimate``, ``world/ellipse``, ``world/reading`` (the ray to the landmark).
+``world/truth``, ``world/estimate``, ``world/ellipse``, ``world/reading`` (the ray to the landmark) and
+``world/path`` (static: the whole true path).
+
+``state`` and ``world`` carry a static ``Transform3D`` that flips y, so the 2D views draw velocity and
+north upwards (rerun's 2D views point y down); the logged values are the plain coordinates.
+
+Blueprints (:func:`robot_layout`, :func:`landmark_layout`): the robot run shows truth, GPS, the
+estimate and its 2-sigma band on one time plot, the error and its envelope below it, beside the
+state-space view; the landmark run shows the plane.
 """
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -22,9 +31,53 @@ from article_kit import style
 from article_kit.export import register_recording
 from article_kit.kalman.gaussian import ellipse
 from article_kit.kalman.scenario import landmark_run, robot_run
-from article_kit.recording import open_recording
+from article_kit.recording import blueprint, open_recording
+
+if TYPE_CHECKING:
+    import rerun.blueprint as rrb
 
 _RGB = {k: tuple(int(v[i:i + 2], 16) for i in (1, 3, 5)) for k, v in style.COLORS.items()}
+
+
+#: Names of the views, as the tests and the stand-in pictures see them.
+POSITION_VIEW = "Position (m): truth, GPS, estimate and its 2-sigma band"
+ERROR_VIEW = "Error of the estimate (m) and its 2-sigma envelope"
+STATE_VIEW = "State space: position - truth (m) across, velocity (m/s) up"
+WORLD_VIEW = "The plane (m): landmark, true path, estimate with its 2-sigma ellipse, reading"
+
+
+def _bounds(points: np.ndarray, pad: float = 0.08) -> rrb.VisualBounds2D:
+    """Visual bounds holding ``points`` (view coordinates, y already flipped) with a margin."""
+    import rerun.blueprint as rrb
+
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    margin = (hi - lo) * pad + 1e-9
+    return rrb.VisualBounds2D(x_range=[float(lo[0] - margin[0]), float(hi[0] + margin[0])],
+                              y_range=[float(lo[1] - margin[1]), float(hi[1] + margin[1])])
+
+
+def robot_layout(state_points: np.ndarray) -> rrb.Blueprint:
+    """The robot run's layout; ``state_points`` are the state-space points to keep in view."""
+    import rerun.blueprint as rrb
+
+    return blueprint(rrb.Horizontal(
+        rrb.Vertical(rrb.TimeSeriesView(origin="/position", name=POSITION_VIEW),
+                     rrb.TimeSeriesView(origin="/error", name=ERROR_VIEW), row_shares=[3, 2]),
+        rrb.Spatial2DView(origin="/", contents="/state/**", name=STATE_VIEW,
+                          visual_bounds=_bounds(state_points * [1, -1])),
+        column_shares=[3, 2]), timeline="time")
+
+
+def landmark_layout(world_points: np.ndarray) -> rrb.Blueprint:
+    """The landmark run's layout: the plane, bounded by ``world_points``."""
+    import rerun.blueprint as rrb
+
+    return blueprint(rrb.Spatial2DView(origin="/", contents="/world/**", name=WORLD_VIEW,
+                                       visual_bounds=_bounds(world_points * [1, -1])),
+                     timeline="frame", fps=10)
+
+
+FLIP_Y = (1.0, -1.0, 1.0)
 
 
 @register_recording("kalman", "kalman_robot",
@@ -37,7 +90,11 @@ def record_robot(path: Path, steps: int = 120, seed: int = 2015) -> Path:
     run = robot_run(steps, seed)
     h = run.history
     sigma = run.sigma
-    with open_recording(path, "article_kit/kalman_robot") as rec:
+    ellipses = [ellipse(h.x_post[k], h.P_post[k]) - [run.truth[k, 0], 0.0] for k in range(len(run.t))]
+    gps = run.zs[:, 0] - run.truth[:, 0]
+    view = np.concatenate(ellipses + [np.c_[run.truth[:, 1] * 0, run.truth[:, 1]], np.c_[gps, gps * 0]])
+    with open_recording(path, "article_kit/kalman_robot", robot_layout(view)) as rec:
+        rec.log("state", rr.Transform3D(scale=FLIP_Y), static=True)
         series = {"position/truth": ("truth", "black"), "position/gps": ("GPS", "green"),
                   "position/estimate": ("estimate", "blue"), "position/upper": ("+2 sigma", "sky"),
                   "position/lower": ("-2 sigma", "sky"), "error/position": ("error", "blue"),
@@ -59,8 +116,7 @@ def record_robot(path: Path, steps: int = 120, seed: int = 2015) -> Path:
             centre = np.array([p_true, 0.0])
             rec.log("state/truth", rr.Points2D([[0.0, run.truth[k, 1]]], colors=_RGB["black"], radii=0.15))
             rec.log("state/estimate", rr.Points2D([h.x_post[k] - centre], colors=_RGB["blue"], radii=0.15))
-            rec.log("state/ellipse", rr.LineStrips2D([ellipse(h.x_post[k], h.P_post[k]) - centre],
-                                                     colors=_RGB["blue"]))
+            rec.log("state/ellipse", rr.LineStrips2D([ellipses[k]], colors=_RGB["blue"]))
             z = run.zs[k, 0] - p_true
             rec.log("state/gps", rr.LineStrips2D([[[z, -3.0], [z, 5.0]]], colors=_RGB["green"]))
     return path
@@ -75,8 +131,11 @@ def record_landmark(path: Path) -> Path:
 
     run = landmark_run()
     h = run.history
-    with open_recording(path, "article_kit/kalman_landmark") as rec:
+    view = np.concatenate([run.truth[:, :2], h.x_post[:, :2], run.landmark[None, :]])
+    with open_recording(path, "article_kit/kalman_landmark", landmark_layout(view)) as rec:
+        rec.log("world", rr.Transform3D(scale=FLIP_Y), static=True)
         rec.log("world/landmark", rr.Points2D([run.landmark], colors=_RGB["orange"], radii=1.5), static=True)
+        rec.log("world/path", rr.LineStrips2D([run.truth[:, :2]], colors=_RGB["grey"], radii=0.15), static=True)
         for k in range(len(h.x_post)):
             rec.set_time("frame", sequence=k)
             rec.log("world/truth", rr.Points2D([run.truth[k, :2]], colors=_RGB["black"], radii=0.8))

@@ -9,6 +9,10 @@ Two timelines play the same story: ``date`` (the event's first day, a timestamp)
   not known to the day;
 - ``count/<lane>``: how many events of the lane have happened (a scalar series);
 - ``log``: one text entry per event with its date as written, lane, title and source.
+
+``timeline`` carries a static ``Transform3D`` that flips y, so the first lane is drawn on top
+(rerun's 2D views point y down). The blueprint (:func:`layout`) puts the lanes above the counts and
+the log, stepping through the events three a second.
 """
 from __future__ import annotations
 
@@ -32,6 +36,25 @@ LANE_RGB: dict[str, tuple[int, int, int]] = {
 }
 
 
+TIMELINE_VIEW = "The events along their dates (year), one lane per strand of the story"
+COUNT_VIEW = "Events so far per lane"
+LOG_VIEW = "Events, with their sources"
+
+
+def layout(events: list[Event]) -> rr.blueprint.Blueprint:
+    """The timeline's layout; the lanes view spans the years of ``events``."""
+    import rerun.blueprint as rrb
+
+    first = min(to_year(e.start) for e in events)
+    last = max(to_year(e.end) for e in events)
+    bounds = rrb.VisualBounds2D(x_range=[first - 0.5, last + 0.5], y_range=[-0.6, len(LANES) - 0.4])
+    return recording.blueprint(rrb.Vertical(
+        rrb.Spatial2DView(origin="/", contents="/timeline/**", name=TIMELINE_VIEW, visual_bounds=bounds),
+        rrb.Horizontal(rrb.TimeSeriesView(origin="/count", name=COUNT_VIEW),
+                       rrb.TextLogView(origin="/log", name=LOG_VIEW), column_shares=[2, 3]),
+        row_shares=[1, 1]), timeline="event", fps=3)
+
+
 def lane_slug(lane: str) -> str:
     """The entity-path name of a lane (``GNU/FSF`` -> ``gnu_fsf``)."""
     return lane.lower().replace("/", "_")
@@ -41,6 +64,9 @@ def log_events(rec: rr.RecordingStream, events: list[Event]) -> None:
     """Log the events, in time order, into an open recording stream ``rec``."""
     import rerun as rr
 
+    rec.log("timeline", rr.Transform3D(scale=[1.0, -1.0, 1.0]), static=True)
+    for lane in LANES:
+        rec.log(f"count/{lane_slug(lane)}", rr.SeriesLines(names=lane, colors=[LANE_RGB[lane]]), static=True)
     so_far: dict[str, list[Event]] = {lane: [] for lane in LANES}
     for rank, e in enumerate(sorted(events, key=lambda e: (e.start, e.end, e.key))):
         rec.set_time("event", sequence=rank)
@@ -66,6 +92,7 @@ def log_events(rec: rr.RecordingStream, events: list[Event]) -> None:
                     caption=f"The events of the timeline appearing in order along their dates ({ARTICLE}).")
 def record_timeline(path: Path) -> Path:
     """Write the shipped dataset's recording to ``path`` (an ``.rrd`` file) and return the path."""
-    with recording.open_recording(path, application_id="article_kit/timeline") as rec:
-        log_events(rec, load())
+    events = load()
+    with recording.open_recording(path, application_id="article_kit/timeline", layout=layout(events)) as rec:
+        log_events(rec, events)
     return Path(path)
