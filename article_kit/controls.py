@@ -26,13 +26,14 @@ from matplotlib.figure import Figure
 
 from article_kit.errors import InputError
 
-#: Device pixels per inch of a panel's figures in the static picture.
+#: Device pixels per inch of a panel's figures in the static picture, and while the reader turns knobs.
 STATIC_DPI = 200
+LIVE_DPI = 120
 
 
-def _figure_png(fig: Figure) -> bytes:
+def _figure_png(fig: Figure, dpi: float = STATIC_DPI) -> bytes:
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=STATIC_DPI, metadata={"Software": "article_kit"})
+    fig.savefig(buf, format="png", dpi=dpi, metadata={"Software": "article_kit"})
     return buf.getvalue()
 
 
@@ -105,25 +106,33 @@ class Panel:
         self.result = self.draw(**self.values)
         self.seconds = time.perf_counter() - start
         if self._output is not None:
-            from IPython.display import display
-
-            self._output.clear_output(wait=True)
-            with self._output:
-                for item in _items(self.result):
-                    display(item)
+            self._fill_output()
         return self.result
+
+    def _fill_output(self) -> None:
+        """Put the result into the output area as widget state (no display messages, which a notebook
+        run without a frontend, such as nbval's, would record as extra cell outputs)."""
+        from IPython.core.formatters import format_display_data
+
+        outputs = []
+        for item in _items(self.result):
+            if isinstance(item, Figure):
+                data = {"image/png": base64.b64encode(_figure_png(item, LIVE_DPI)).decode("ascii"),
+                        "text/plain": self.alt}
+                metadata = {"image/png": {"width": round(float(item.get_size_inches()[0]) * 120)}}
+            else:
+                data, metadata = format_display_data(item)
+            outputs.append({"output_type": "display_data", "data": data, "metadata": metadata})
+        self._output.outputs = tuple(outputs)
 
     @property
     def widget(self) -> Any:
         """The ipywidgets box: title, controls, and an output area that the drawings go to."""
         if self._widget is None:
             import ipywidgets as w
-            from IPython.display import display
 
             self._output = w.Output()
-            with self._output:
-                for item in _items(self.result):
-                    display(item)
+            self._fill_output()
             heading = [w.HTML(f"<b>{html.escape(self.title)}</b>")] if self.title else []
             self._widget = w.VBox(heading + [w.VBox(list(self.controls.values())), self._output])
         return self._widget

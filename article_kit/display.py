@@ -5,7 +5,8 @@
 - ``text/html``: a ``<figure id="fig-3-2">`` holding the picture as a PNG data URI (rendered at twice the
   display resolution, so it stays sharp on a high-density screen) with its ``alt`` text, and a
   ``<figcaption>`` "Figure 3.2. ..."; JupyterLab, GitHub and the book show this.
-- ``image/png`` and ``text/plain`` fallbacks for renderers without HTML.
+- a ``text/plain`` fallback ("Figure 3.2. ..."); the picture is stored once, in the HTML, to keep
+  notebooks small.
 - output metadata ``{"article_kit": {"figure": "kalman/gaussian_product_1d", "number": "3.2",
   "caption": ..., "alt": ...}}``: the print edition reads it to place the figure's vector PDF instead.
 
@@ -76,11 +77,9 @@ class FigureOutput:
                 f'style="width:{self.width}px;max-width:100%;height:auto">'
                 f'<figcaption style="max-width:{self.width}px"><strong>Figure {self.number}.</strong> '
                 f'{caption}</figcaption></figure>')
-        data = {"text/html": page, "image/png": b64,
-                "text/plain": f"Figure {self.number}. {self.caption}"}
+        data = {"text/html": page, "text/plain": f"Figure {self.number}. {self.caption}"}
         meta = {"article_kit": {"figure": self.name, "number": self.number, "caption": self.caption,
-                                "alt": self.alt},
-                "image/png": {"width": self.width}}
+                                "alt": self.alt, "width": self.width}}
         return data, meta
 
 
@@ -123,10 +122,10 @@ class TableOutput:
             cells = []
             for j, v in enumerate(row):
                 if (i, j) in self.marked:
-                    cells.append(f'<td class="ak-wrong" style="padding:2px 8px;background:#fde0d0;'
+                    cells.append(f'<td class="ak-wrong" style="padding:2px 8px;text-align:left;background:#fde0d0;'
                                  f'font-weight:bold" title="differs from the article">{esc(v)} &#x2717;</td>')
                 else:
-                    cells.append(f'<td style="padding:2px 8px">{esc(v)}</td>')
+                    cells.append(f'<td style="padding:2px 8px;text-align:left">{esc(v)}</td>')
             out.append("<tr>" + "".join(cells) + "</tr>")
         out.append("</tbody></table>")
         if self.notes:

@@ -32,10 +32,11 @@ def test_figure_output_is_numbered_captioned_with_alt_text_and_registry_name():
     assert "<strong>Figure 3.2.</strong> A rising line." in page
     assert data["text/plain"] == "Figure 3.2. A rising line."
     assert meta["article_kit"] == {"figure": "kalman/x", "number": "3.2", "caption": "A rising line.",
-                                   "alt": "a line rising from 0 to 1"}
+                                   "alt": "a line rising from 0 to 1", "width": 396}
+    assert "image/png" not in data  # the picture is stored once, in the HTML
     # a 3.3 in column figure is shown 396 px wide, rendered at twice that many pixels
     assert out.width == round(3.3 * display.SCREEN_PPI) == 396
-    assert _png_size(data["image/png"]) == (792, 600)
+    assert _png_size(page.split("base64,")[1].split('"')[0]) == (792, 600)
 
 
 @pytest.mark.parametrize("number", ["3", "3.2.1", "a.1", ""])
@@ -86,11 +87,16 @@ def test_panel_draws_its_default_then_redraws_once_per_set():
     assert panel.seconds >= 0
 
 
-def test_panel_widget_change_redraws():
+def test_panel_widget_change_redraws_into_its_output_area_as_widget_state():
     panel, calls = _panel()
+    box = panel.widget
+    assert [o["data"].keys() >= {"image/png"} for o in panel._output.outputs] == [True]
+    first = panel._output.outputs[0]["data"]["image/png"]
     panel.controls["n"].value = 5
     assert calls[-1] == (5, "a")
     assert panel.result.axes[0].lines[0].get_xdata().tolist() == list(range(5))
+    assert len(panel._output.outputs) == 1 and panel._output.outputs[0]["data"]["image/png"] != first
+    assert box.children[-1] is panel._output
 
 
 def test_panel_refuses_values_a_widget_would_clamp_or_reject():
