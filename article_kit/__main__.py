@@ -1,4 +1,4 @@
-"""The command line behind ``make``: ``python -m article_kit figures|recordings|list``."""
+"""The command line behind ``make``: ``python -m article_kit figures|recordings|list|preflight|print|play``."""
 from __future__ import annotations
 
 import argparse
@@ -13,7 +13,8 @@ Export the figures and recordings of Hacker Monthly issue 66, made executable.
 
 commands:
   figures      draw every registered figure and write <out>/figures/<article>/<name>.pdf|.svg|.png
-               (PNG at 300 dpi) and a contact sheet <out>/figures/index.pdf with captions and sizes
+               (PNG at 300 dpi) and the contact sheets <out>/figures/index.pdf (captions and sizes)
+               and <out>/figures/index-grey.pdf (the same in greyscale)
   recordings   write every registered rerun recording as <out>/recordings/<name>.rrd
   list         list the registered figures and recordings with their captions
   preflight    read every exported figure PDF back and print the print checks, worst first: text

@@ -9,7 +9,10 @@ and write its recordings (in ``article_kit/<article>/recordings.py``)::
 The notebooks call the same functions. :func:`export_figures` writes every registered figure as PDF,
 SVG and PNG (300 dpi) under ``<out>/figures/<article>/``, each file written to a temporary name and
 then renamed, so an interrupted export never leaves half a figure; :func:`contact_sheet` lays them
-out with captions and sizes for print review. The same code writes the same bytes (no dates in PDFs,
+out with captions and sizes for print review, in colour (``index.pdf``) and in greyscale
+(``index-grey.pdf``, the same pages in luminance, as a black-and-white printer shows them).
+:func:`preflight` reads the PDFs back and checks them against the print rules; :func:`colour_alone`
+finds series that differ by colour alone. The same code writes the same bytes (no dates in PDFs,
 a fixed SVG hash salt).
 """
 from __future__ import annotations
@@ -191,9 +194,10 @@ def export_figures(out: Path, article: str | None = None, progress: bool = True)
         paths = save(fig, out / "figures" / entry.article / entry.name)
         done.append(Written(entry.article, entry.name, "figure", tuple(paths), entry.size))
     if entries:
-        sheet = out / "figures" / ("index.pdf" if article is None else f"{article}/index.pdf")
-        contact_sheet(entries, out / "figures", sheet)
-        done.append(Written(article or "all", sheet.stem, "contact sheet", (sheet,)))
+        for grey, stem in ((False, "index"), (True, "index-grey")):
+            sheet = out / "figures" / (f"{stem}.pdf" if article is None else f"{article}/{stem}.pdf")
+            contact_sheet(entries, out / "figures", sheet, grey=grey)
+            done.append(Written(article or "all", sheet.stem, "contact sheet", (sheet,)))
     return done
 
 
@@ -213,8 +217,25 @@ def export_recordings(out: Path, article: str | None = None, progress: bool = Tr
     return done
 
 
-def contact_sheet(entries: list[FigureEntry], figure_dir: Path, out: Path) -> Path:
-    """A PDF with one page per figure: the figure at its print size, its name, size and caption."""
+def luminance(rgb: Any) -> Any:
+    """Relative luminance Y (0..1) of sRGB values in 0..1 (last axis R, G, B), re-encoded as sRGB grey.
+
+    sRGB is linearised, weighted 0.2126 R + 0.7152 G + 0.0722 B (ITU-R BT.709 / sRGB primaries),
+    and encoded back with the sRGB curve, so a grey pixel keeps its value.
+    """
+    import numpy as np
+
+    c = np.asarray(rgb, dtype=float)[..., :3]
+    lin = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+    y = lin @ np.array([0.2126, 0.7152, 0.0722])
+    return np.where(y <= 0.0031308, 12.92 * y, 1.055 * y ** (1 / 2.4) - 0.055)
+
+
+def contact_sheet(entries: list[FigureEntry], figure_dir: Path, out: Path, grey: bool = False) -> Path:
+    """A PDF with one page per figure: the figure at its print size, its name, size and caption.
+
+    With ``grey`` the figures are shown in luminance (:func:`luminance`), as greyscale print shows them.
+    """
     import textwrap
 
     import matplotlib.image as mpimg
@@ -232,10 +253,14 @@ def contact_sheet(entries: list[FigureEntry], figure_dir: Path, out: Path) -> Pa
                 page.text(margin / page_w, 1 - margin / page_h, f"{entry.article} / {entry.name}",
                           fontsize=12, weight="bold", va="top")
                 page.text(margin / page_w, 1 - (margin + 0.3) / page_h,
-                          f"{entry.size}: {w:g} x {h:g} in", fontsize=9, va="top")
+                          f"{entry.size}: {w:g} x {h:g} in" + (", greyscale (luminance)" if grey else ""),
+                          fontsize=9, va="top")
                 top = margin + 0.7
                 ax = page.add_axes((margin / page_w, 1 - (top + h) / page_h, w / page_w, h / page_h))
-                ax.imshow(mpimg.imread(figure_dir / entry.article / f"{entry.name}.png"), interpolation="none")
+                image = mpimg.imread(figure_dir / entry.article / f"{entry.name}.png")
+                if grey:
+                    image = luminance(image)
+                ax.imshow(image, cmap="gray", vmin=0, vmax=1, interpolation="none")
                 ax.set_axis_off()
                 page.text(margin / page_w, 1 - (top + h + 0.25) / page_h,
                           "\n".join(textwrap.wrap(entry.caption, 100)), fontsize=9, va="top")
@@ -244,3 +269,350 @@ def contact_sheet(entries: list[FigureEntry], figure_dir: Path, out: Path) -> Pa
     finally:
         tmp.unlink(missing_ok=True)
     return out
+
+
+# --- Preflight: what a printer checks, read back from the exported PDF ------------------------------
+
+#: Smallest text a figure may carry at its print size, in points (the issue's rule).
+MIN_TEXT_PT = 6.0
+#: Thinnest stroke, in points: printers reject thinner lines as hairlines (a zero width is a hairline too).
+MIN_STROKE_PT = 0.25
+#: How far the page may differ from the named size, in points.
+PAGE_TOLERANCE_PT = 0.01
+#: How far a visible element may reach past the page edge before it counts as outside, in points.
+EDGE_TOLERANCE_PT = 0.5
+
+
+@dataclass(frozen=True)
+class Preflight:
+    """What the preflight read back from one exported PDF, and what is wrong with it (``problems``).
+
+    Rules (all at the figure's print size, which is the PDF page size; PyMuPDF reports text sizes and
+    stroke widths in page units, that is with the current transformation matrix applied):
+
+    - text: every non-blank text span is at least :data:`MIN_TEXT_PT`;
+    - strokes: every stroked path (PyMuPDF types ``s`` and ``fs`` with a stroke colour and a non-zero
+      stroke opacity) is at least :data:`MIN_STROKE_PT` wide; a zero width, which PDF draws as the
+      thinnest line the device can make, fails; fills without a stroke do not count;
+    - fonts: every font is embedded and none is Type 3;
+    - page: one page, exactly the registered :data:`style.SIZES` size (to :data:`PAGE_TOLERANCE_PT`);
+    - outside: no visible element reaches past the page by more than :data:`EDGE_TOLERANCE_PT`.
+      A drawing's visible extent is its bounding box intersected with the clip rectangles in force,
+      so content clipped to an axes box is judged by what is left after clipping, and content clipped
+      away entirely is ignored; a text span is judged by its whole glyph box, clipped or not
+      (matplotlib draws text unclipped unless asked), so a label that pokes out counts.
+    """
+
+    article: str
+    name: str
+    path: Path
+    size: str
+    smallest_text: float | None
+    smallest_text_sample: str
+    small_text_spans: int
+    thinnest_stroke: float | None
+    thin_strokes: int
+    fonts: tuple[str, ...]
+    outside: int
+    problems: tuple[str, ...]
+
+    @property
+    def ok(self) -> bool:
+        return not self.problems
+
+
+def _visible(rect, clips: list) -> Any:
+    """``rect`` intersected with every clip rectangle in ``clips`` (PyMuPDF Rects); may be empty."""
+    import pymupdf
+
+    out = pymupdf.Rect(rect)
+    for clip in clips:
+        out &= clip
+    return out
+
+
+def preflight_pdf(path: Path, size: str, article: str = "", name: str = "") -> Preflight:
+    """Read the exported PDF ``path`` back and check it against the print rules (see :class:`Preflight`)."""
+    import pymupdf
+
+    path = Path(path)
+    problems: list[str] = []
+    if not path.is_file():
+        return Preflight(article, name, path, size, None, "", 0, None, 0, (), 0, ("not exported",))
+    want_w, want_h = (72 * v for v in style.size(size))
+    with pymupdf.open(path) as doc:
+        if doc.page_count != 1:
+            problems.append(f"{doc.page_count} pages, expected 1")
+        page = doc[0]
+        box = page.mediabox
+        if abs(box.width - want_w) > PAGE_TOLERANCE_PT or abs(box.height - want_h) > PAGE_TOLERANCE_PT:
+            problems.append(f"page {box.width:.2f} x {box.height:.2f} pt, expected {size} "
+                            f"{want_w:.2f} x {want_h:.2f} pt")
+        limit = pymupdf.Rect(box.x0 - EDGE_TOLERANCE_PT, box.y0 - EDGE_TOLERANCE_PT,
+                             box.x1 + EDGE_TOLERANCE_PT, box.y1 + EDGE_TOLERANCE_PT)
+        outside = 0
+
+        # Text: keep spans outside the mediabox (the default flags would silently drop them).
+        flags = (pymupdf.TEXTFLAGS_DICT | pymupdf.TEXT_ACCURATE_BBOXES) & ~pymupdf.TEXT_MEDIABOX_CLIP
+        smallest, sample, small = None, "", 0
+        for block in page.get_text("dict", flags=flags)["blocks"]:
+            for line in block.get("lines", ()):
+                for span in line["spans"]:
+                    if not span["text"].strip():
+                        continue
+                    if smallest is None or span["size"] < smallest:
+                        smallest, sample = span["size"], span["text"].strip()[:30]
+                    if span["size"] < MIN_TEXT_PT - 1e-3:
+                        small += 1
+                    if not limit.contains(pymupdf.Rect(span["bbox"])):
+                        outside += 1
+        if small:
+            problems.append(f"{small} text spans under {MIN_TEXT_PT:g} pt (smallest {smallest:.2f} pt: {sample!r})")
+
+        # Strokes and their visible extent, tracking the clip rectangles by nesting level.
+        thinnest, thin = None, 0
+        clips: list = []
+        for item in page.get_drawings(extended=True):
+            level = item.get("level", 0) or 0
+            if item["type"] == "clip":
+                clips = clips[:level] + [item["scissor"]]
+                continue
+            if item["type"] == "group":
+                continue
+            seen = _visible(item["rect"], clips[:level])
+            stroked = (item["type"] in ("s", "fs") and item.get("color") is not None
+                       and (item.get("stroke_opacity") or 0) > 0)
+            if stroked:
+                width = float(item.get("width") or 0.0)
+                if thinnest is None or width < thinnest:
+                    thinnest = width
+                if width < MIN_STROKE_PT - 1e-4:
+                    thin += 1
+                pad = width / 2
+                seen = pymupdf.Rect(seen.x0 - pad, seen.y0 - pad, seen.x1 + pad, seen.y1 + pad) \
+                    if not seen.is_empty else seen
+            if not seen.is_empty and not limit.contains(seen):
+                outside += 1
+        if thin:
+            problems.append(f"{thin} strokes under {MIN_STROKE_PT:g} pt (thinnest {thinnest:.3f} pt)")
+        for info in page.get_image_info():
+            if not limit.contains(pymupdf.Rect(info["bbox"])):
+                outside += 1
+        if outside:
+            problems.append(f"{outside} elements outside the page")
+
+        fonts = []
+        for _xref, ext, ftype, basefont, *_ in page.get_fonts(full=True):
+            base = basefont.split("+", 1)[-1]
+            fonts.append(f"{base} ({ftype})")
+            if ext == "n/a":
+                problems.append(f"font {base} not embedded")
+            if ftype == "Type3":
+                problems.append(f"font {base} is Type 3")
+    return Preflight(article, name, path, size, smallest, sample, small, thinnest, thin,
+                     tuple(sorted(set(fonts))), outside, tuple(problems))
+
+
+def preflight(out: Path, article: str | None = None) -> list[Preflight]:
+    """Preflight every registered figure's exported PDF under ``out/figures/``, worst first.
+
+    "Worst" orders failing figures before passing ones, then by smallest text, then thinnest stroke.
+    """
+    results = [preflight_pdf(out / "figures" / e.article / f"{e.name}.pdf", e.size, e.article, e.name)
+               for e in figures(article)]
+
+    def badness(r: Preflight) -> tuple:
+        return (r.ok, r.smallest_text if r.smallest_text is not None else 1e9,
+                r.thinnest_stroke if r.thinnest_stroke is not None else 1e9)
+
+    return sorted(results, key=badness)
+
+
+def preflight_table(results: list[Preflight]) -> str:
+    """The preflight as a text table, one row per figure in the order given, and a summary line."""
+    def pt(v: float | None, digits: int) -> str:
+        return "-" if v is None else f"{v:.{digits}f}"
+
+    lines = [f"{'figure':<32} {'size':<15} {'text pt':>7} {'<6pt':>5} {'stroke pt':>9} {'thin':>5} "
+             f"{'outside':>7}  fonts / problems"]
+    for r in results:
+        fonts = ", ".join(sorted({f.split(" (")[0] + (" T3" if "Type3" in f else "") for f in r.fonts})) or "-"
+        flag = "FAIL" if r.problems else "ok"
+        lines.append(f"{r.article + '/' + r.name:<32} {r.size:<15} {pt(r.smallest_text, 2):>7} "
+                     f"{r.small_text_spans:>5} {pt(r.thinnest_stroke, 3):>9} {r.thin_strokes:>5} "
+                     f"{r.outside:>7}  {flag} {fonts}")
+        lines.extend(f"{'':<32}   - {p}" for p in r.problems if " under " not in p)  # the rest: shown above
+    failed = sum(not r.ok for r in results)
+    lines.append(f"preflight: {failed} of {len(results)} figures fail (text >= {MIN_TEXT_PT:g} pt, "
+                 f"strokes >= {MIN_STROKE_PT:g} pt, fonts embedded and not Type 3, page = named size, "
+                 f"nothing outside the page)")
+    return "\n".join(lines)
+
+
+# --- Series that differ by colour alone ---------------------------------------------------------------
+
+#: A direct label must come this close to its series (display points, gap between the text's box and
+#: the series' outline).
+LABEL_DISTANCE_PT = 10.0
+#: Two line widths differ visibly when the wider is at least this many times the narrower.
+WIDTH_RATIO = 1.5
+
+
+@dataclass(frozen=True)
+class Series:
+    """One data series of an Axes, as the colour-alone rule sees it."""
+
+    kind: str  # "line", "markers", "bars", "area", "patch"
+    label: str
+    colour: tuple[float, float, float, float]
+    cue: tuple  # what besides colour tells it apart: dash pattern, marker, hatch, ...
+    width: float
+    points: Any  # (n, 2) display coordinates outlining the series, for nearness to labels
+
+
+@dataclass(frozen=True)
+class ColourClash:
+    """Two series of one Axes that differ by colour alone."""
+
+    axes: int
+    title: str
+    first: str
+    second: str
+
+    def __str__(self) -> str:
+        where = f"axes {self.axes}" + (f" ({self.title!r})" if self.title else "")
+        return f"{where}: {self.first} and {self.second} differ by colour alone"
+
+
+def _describe(s: Series) -> str:
+    return f"{s.kind} {s.label!r}" if s.label and not s.label.startswith("_") else f"unlabelled {s.kind}"
+
+
+def _dashes(artist: Any) -> tuple:
+    # the dash pattern before scaling by the line width: the public get_linestyle() names any custom
+    # pattern "--", which would hide the difference between two dash patterns
+    _offset, pattern = getattr(artist, "_unscaled_dash_pattern", (0, None))
+    return tuple(round(v, 2) for v in pattern) if pattern else ()
+
+
+def _series(ax: Any) -> list[Series]:
+    """The data series of ``ax``: lines and collections in data coordinates, bar groups, labelled patches."""
+    import numpy as np
+    from matplotlib.collections import LineCollection, PathCollection, PolyCollection
+    from matplotlib.colors import to_rgba
+
+    out: list[Series] = []
+    data = ax.transData
+    for line in ax.lines:
+        if not line.get_visible() or line.get_transform() != data:
+            continue  # axhline/axvline and friends are references, not data
+        xy = np.column_stack([np.asarray(line.get_xdata(), float), np.asarray(line.get_ydata(), float)])
+        marker = line.get_marker()
+        marker = "" if marker in (None, "", " ", "None", "none") else str(marker)
+        dashes = _dashes(line) if line.get_linestyle() not in ("None", "", " ") else ("none",)
+        if len(xy) < 2 and not marker:
+            continue
+        colour = to_rgba(line.get_color(), line.get_alpha())
+        if colour[3] == 0:
+            continue
+        out.append(Series("line" if dashes != ("none",) else "markers", line.get_label(), colour,
+                          (dashes, marker), float(line.get_linewidth()), data.transform(xy)))
+    bar_patches = set()
+    for container in ax.containers:
+        patches = [p for p in getattr(container, "patches", []) if p.get_visible()]
+        if not patches:
+            continue
+        bar_patches.update(id(p) for p in patches)
+        corners = np.concatenate([p.get_window_extent().corners() for p in patches])
+        out.append(Series("bars", container.get_label() or "", to_rgba(patches[0].get_facecolor()),
+                          (patches[0].get_hatch() or "", _dashes(patches[0])), 1.0, corners))
+    for patch in ax.patches:
+        label = patch.get_label() or ""
+        if id(patch) in bar_patches or not patch.get_visible() or label.startswith("_") or not label:
+            continue
+        out.append(Series("patch", label, to_rgba(patch.get_facecolor()), (patch.get_hatch() or "",),
+                          1.0, patch.get_window_extent().corners()))
+    for coll in ax.collections:
+        if not coll.get_visible() or coll.get_array() is not None:
+            continue  # colour-mapped: the colour encodes a value shown on a colour bar, not a series
+        faces, edges = coll.get_facecolor(), coll.get_edgecolor()
+        if isinstance(coll, LineCollection):
+            kind, colours = "line", edges
+        elif isinstance(coll, PathCollection):
+            kind, colours = "markers", faces if len(faces) else edges
+        elif isinstance(coll, PolyCollection):
+            kind, colours = "area", faces if len(faces) else edges
+        else:
+            continue
+        if len(colours) != 1:
+            continue  # one colour per element: not a single series
+        colour = tuple(float(v) for v in colours[0])
+        if colour[3] == 0:
+            continue
+        if isinstance(coll, PathCollection):
+            paths = coll.get_paths()
+            shape = tuple(np.round(paths[0].vertices, 2).ravel()) if paths else ()
+            pts = coll.get_offset_transform().transform(coll.get_offsets())
+            cue = (shape, coll.get_hatch() or "")
+        else:
+            pts = np.concatenate([coll.get_transform().transform(p.vertices) for p in coll.get_paths()]
+                                 or [np.zeros((0, 2))])
+            ls = coll.get_linestyle()[0] if len(coll.get_linestyle()) else (0, None)
+            cue = (coll.get_hatch() or "", tuple(ls[1]) if ls[1] else ())
+        widths = coll.get_linewidth()
+        out.append(Series(kind, coll.get_label() or "", colour, cue,
+                          float(widths[0]) if len(widths) else 1.0, pts))
+    return out
+
+
+def _distance(points: Any, box: Any) -> float:
+    """The smallest distance (display units) from any of ``points`` to the rectangle ``box``."""
+    import numpy as np
+
+    pts = np.asarray(points, float)
+    pts = pts[np.isfinite(pts).all(axis=1)]
+    if not len(pts):
+        return float("inf")
+    dx = np.maximum(np.maximum(box.x0 - pts[:, 0], 0), pts[:, 0] - box.x1)
+    dy = np.maximum(np.maximum(box.y0 - pts[:, 1], 0), pts[:, 1] - box.y1)
+    return float(np.min(np.hypot(dx, dy)))
+
+
+def colour_alone(fig: Figure) -> list[ColourClash]:
+    """Pairs of series in one Axes of ``fig`` that differ by colour alone (the greyscale rule).
+
+    The rule, per Axes: collect the *labelled* data series, the ones a legend keys by colour (a label
+    that does not start with ``_``): lines and scatter/line/area collections drawn in data coordinates
+    with one colour, bar containers, patches. Unlabelled artists are identified by something else
+    (their axis position, tick labels, a caption), colour-mapped collections encode a value on a
+    colour bar, and axhline-style reference lines are not data; none of them count. Two series of the
+    same kind whose colours differ *clash* unless they differ in something greyscale print keeps:
+
+    - the cue: dash pattern, marker shape, or hatch;
+    - the line width, by a factor of at least :data:`WIDTH_RATIO`;
+    - or one of them is *directly labelled*: a text of the Axes (``ax.text``/``ax.annotate``) that
+      contains a letter (a name, not a value such as a bar label's number) and whose box lies within
+      :data:`LABEL_DISTANCE_PT` of that series and nearer to it than to the other one.
+    """
+    import re
+
+    fig.draw_without_rendering()  # text extents and display transforms need the layout done
+    scale = fig.dpi / 72
+    clashes = []
+    for i, ax in enumerate(fig.axes):
+        series = [s for s in _series(ax) if s.label and not s.label.startswith("_")]
+        boxes = [t.get_window_extent() for t in ax.texts
+                 if t.get_visible() and re.search(r"[^\W\d_]", t.get_text())]
+        near = [[_distance(s.points, box) for box in boxes] for s in series]  # near[series][text]
+        for a_i, a in enumerate(series):
+            for b_i in range(a_i + 1, len(series)):
+                b = series[b_i]
+                if a.kind != b.kind or a.colour == b.colour or a.cue != b.cue:
+                    continue
+                if max(a.width, b.width) >= WIDTH_RATIO * max(min(a.width, b.width), 1e-9):
+                    continue
+                labelled = any(min(da, db) <= LABEL_DISTANCE_PT * scale and da != db
+                               for da, db in zip(near[a_i], near[b_i]))
+                if not labelled:
+                    clashes.append(ColourClash(i, ax.get_title(), _describe(a), _describe(b)))
+    return clashes

@@ -45,8 +45,10 @@ COLORS: dict[str, str] = {
 }
 #: The palette in the order the colour cycle uses it (darker, more distinct colours first).
 PALETTE: list[str] = list(COLORS.values())
-#: Line styles cycled with the colours, so that curves differ in greyscale too.
-LINESTYLES: list[Any] = ["-", "--", "-.", ":", (0, (5, 1)), (0, (3, 1, 1, 1, 1, 1)), (0, (1, 2)), "-", "--"]
+#: Line styles cycled with the colours, so that curves differ in greyscale too: nine colours, nine
+#: distinct dash patterns (long dashes and long dash-dot-dot for the last two).
+LINESTYLES: list[Any] = ["-", "--", "-.", ":", (0, (5, 1)), (0, (3, 1, 1, 1, 1, 1)), (0, (1, 2)),
+                         (0, (10, 3)), (0, (8, 2, 1, 2, 1, 2))]
 
 _SUNSET = ["#364B9A", "#4A7BB7", "#6EA6CD", "#98CAE1", "#C2E4EF", "#EAECCC",
            "#FEDA8B", "#FDB366", "#F67E4B", "#DD3D2D", "#A50026"]
@@ -55,6 +57,11 @@ DIVERGING = "ak_diverging"
 #: Name of the sequential colour map (perceptually uniform, colour-blind safe).
 SEQUENTIAL = "cividis"
 
+#: The print rules the exporter's preflight checks (``article_kit.export.preflight``): nothing smaller
+#: than 6 pt, no stroke thinner than 0.25 pt. The defaults below keep to them; note that mathtext
+#: sub- and superscripts (``$x_k$``, log-axis exponents ``$10^3$``) are 0.7 of their base size, so a
+#: 7 pt tick label with an exponent prints a 4.9 pt exponent (use :func:`plain_log_ticks`, Unicode
+#: sub/superscripts such as ``xₖ``, or a base size of at least 8.6 pt).
 RC: dict[str, Any] = {
     "font.family": "DejaVu Sans",
     "font.size": 8.0,
@@ -100,6 +107,25 @@ def new_figure(size_name: str = "column") -> Figure:
     """A new, empty styled figure of a named size with constrained layout, made without pyplot."""
     use()
     return Figure(figsize=size(size_name), layout="constrained")
+
+
+def plain_log_ticks(axis: Any) -> None:
+    """Label a log-scaled ``axis`` (``ax.xaxis``/``ax.yaxis``) 1, 10, 100, 1k, 10k, 1M... in plain text.
+
+    Matplotlib's default ``10^3`` draws the exponent in mathtext at 0.7 of the tick size, under the
+    6 pt print minimum at the 7 pt tick size.
+    """
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+    def plain(value: float, _pos: Any = None) -> str:
+        for div, suffix in ((1e9, "G"), (1e6, "M"), (1e3, "k"), (1, "")):
+            if abs(value) >= div:
+                return f"{value / div:g}{suffix}"
+        return f"{value:g}"
+
+    axis.set_major_locator(LogLocator(base=10))
+    axis.set_major_formatter(FuncFormatter(plain))
+    axis.set_minor_formatter(NullFormatter())
 
 
 def figure(size: str = "column", nrows: int = 1, ncols: int = 1, **subplot_kw: Any) -> tuple[Figure, Any]:

@@ -91,9 +91,10 @@ def test_registry_export_checks_size_and_writes_contact_sheet(tmp_path, monkeypa
     monkeypatch.setattr(export, "load", lambda article=None: [article] if article else list(ARTICLES))
     export.register_figure("kalman", "sample", caption="A sine for testing.", size="column")(_sample_figure)
     rows = export.export_figures(tmp_path, "kalman", progress=False)
-    assert [r.name for r in rows] == ["sample", "index"]
+    assert [r.name for r in rows] == ["sample", "index", "index-grey"]
     assert (tmp_path / "figures/kalman/sample.png").is_file()
     assert (tmp_path / "figures/kalman/index.pdf").read_bytes().startswith(b"%PDF")
+    assert (tmp_path / "figures/kalman/index-grey.pdf").read_bytes().startswith(b"%PDF")
 
     export.register_figure("kalman", "wrong_size", caption="Registered at the wrong size.", size="page")(_sample_figure)
     with pytest.raises(ValueError, match="registered as 'page'"):
