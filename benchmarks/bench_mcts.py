@@ -1,18 +1,23 @@
-"""Monte Carlo Tree Search: playouts per second on Connect Four, and a match against OpenSpiel.
+"""Monte Carlo Tree Search: playouts per second on Connect Four, and matches against OpenSpiel 2.0.2.
 
-Measured in one run on the same machine:
+Measured in one run on the same machine, single-threaded:
 
-(a) our ``MonteCarlo`` (UCT + MCTS-solver, bitboard playouts);
-(b) ``ArticleMonteCarlo``, our faithful port of the article's dict-of-(player, state) design;
-(c) OpenSpiel's Python ``MCTSBot`` (``open_spiel.python.algorithms.mcts``) with a one-rollout
-    ``RandomRolloutEvaluator``, UCT constant 1.4, solver on - the same algorithm family.
+(a) our readable ``MonteCarlo`` (UCT + MCTS-solver, bitboard playouts, pure Python);
+(b) our ``FastMonteCarlo``, the same search compiled with numba (same moves from the same seed);
+(c) ``ArticleMonteCarlo``, our faithful port of the article's dict-of-(player, state) design;
+(d) OpenSpiel's Python ``MCTSBot`` (``open_spiel.python.algorithms.mcts``) and
+(e) OpenSpiel's C++ ``MCTSBot`` (``pyspiel.MCTSBot``), both with a one-rollout ``RandomRolloutEvaluator``
+    and the solver on - the same algorithm family.
 
-Each is asked for one move from the empty 7x6 board with the same playout budget (best of three).
-Then ours plays OpenSpiel's bot at equal playouts per move, colours alternating, seeded games, with
-the same exploration: OpenSpiel's ``uct_c=1.4`` on rewards in [-1, 1] is ``C=0.7`` on our [0, 1] scale.
-Goals (issue 4): >= 10x (b)'s playouts per second, >= OpenSpiel's, and a score >= 50 %.
+Each is asked for one move from the empty 7x6 board with the same playout budget (best of three), at
+3,000 and at 20,000 playouts. OpenSpiel's ``uct_c=1.4`` acts on rewards in [-1, 1], which is ``C=0.7`` on
+our [0, 1] scale; every search here uses that matched exploration. Then two matches at equal playouts per
+move, colours alternating, seeded games: the readable search against the Python bot, and the compiled one
+against the C++ bot, each score with its 95 % Wilson interval. Goals (issues 4 and 15): >= 10x (c)'s
+playouts per second, (a) >= (d), (b) >= (e) at both budgets, and a score >= 50 % in both matches.
 
-Run: ``.venv/bin/python benchmarks/bench_mcts.py [--playouts 3000] [--games 100] [--match-playouts 50]``.
+Run: ``.venv/bin/python benchmarks/bench_mcts.py [--games 100] [--match-playouts 50] [--cpp-games 400]
+[--cpp-match-playouts 1000]``.
 """
 from __future__ import annotations
 
@@ -21,28 +26,38 @@ import sys
 
 import numpy as np
 
-from common import Result, best_of, report
+from common import Result, best_of, report, wilson
 
 import pyspiel  # noqa: E402
 from open_spiel.python.algorithms import mcts as os_mcts  # noqa: E402
 
 from article_kit.mcts import ArticleMonteCarlo, ConnectFour, MonteCarlo, mcts, tournament  # noqa: E402
 from article_kit.mcts.connect_four import H1  # noqa: E402
+from article_kit.mcts.fast import FastMonteCarlo, fast_mcts  # noqa: E402
 
 GAME = pyspiel.load_game("connect_four")
+UCT_C = 1.4  # OpenSpiel's exploration constant, on rewards in [-1, 1]
+C = UCT_C / 2  # the same exploration on our [0, 1] rewards
+BUDGETS = (3_000, 20_000)
 
 
-def _openspiel_bot(playouts: int, seed: int) -> os_mcts.MCTSBot:
+def _python_bot(playouts: int, seed: int) -> os_mcts.MCTSBot:
     rs = np.random.RandomState(seed % 2**32)
-    return os_mcts.MCTSBot(GAME, uct_c=1.4, max_simulations=playouts,
+    return os_mcts.MCTSBot(GAME, uct_c=UCT_C, max_simulations=playouts,
                            evaluator=os_mcts.RandomRolloutEvaluator(1, rs), solve=True, random_state=rs)
 
 
-class OpenSpielPlayer:
-    """OpenSpiel's MCTSBot behind the article's player interface (update / get_play)."""
+def _cpp_bot(playouts: int, seed: int) -> pyspiel.MCTSBot:
+    seed %= 2**31
+    return pyspiel.MCTSBot(GAME, pyspiel.RandomRolloutEvaluator(1, seed), UCT_C, playouts,
+                           1000, True, seed, False)  # max_memory_mb, solve, seed, verbose
 
-    def __init__(self, board: ConnectFour, seed: int, playouts: int) -> None:
-        self.bot = _openspiel_bot(playouts, seed)
+
+class OpenSpielPlayer:
+    """An OpenSpiel MCTSBot (Python or C++) behind the article's player interface (update / get_play)."""
+
+    def __init__(self, bot) -> None:
+        self.bot = bot
         self.state = GAME.new_initial_state()
         self.last = None
 
@@ -56,53 +71,72 @@ class OpenSpielPlayer:
         return int(self.bot.step(self.state))
 
 
-def playouts_per_second(playouts: int) -> dict[str, float]:
+def playouts_per_second(playouts: int, with_slow: bool) -> dict[str, float]:
+    """Playouts per second of one search from the empty board, for each engine (best of three)."""
     board = ConnectFour()
 
-    def ours():
-        ai = MonteCarlo(board, playouts=playouts, seed=1)
-        ai.update(board.start())
-        ai.get_play()
+    def ours(cls):
+        def run():
+            ai = cls(board, playouts=playouts, seed=1, C=C)
+            ai.update(board.start())
+            ai.get_play()
+        return run
 
     def port():
-        ai = ArticleMonteCarlo(board, time=None, playouts=playouts, seed=1)
+        ai = ArticleMonteCarlo(board, time=None, playouts=playouts, seed=1, C=C)
         ai.update(board.start())
         ai.get_play()
 
-    def openspiel():
-        _openspiel_bot(playouts, 1).step(GAME.new_initial_state())
+    ours(FastMonteCarlo)()  # load the compiled kernel before timing it
+    rates = {"readable": playouts / best_of(ours(MonteCarlo)), "fast": playouts / best_of(ours(FastMonteCarlo)),
+             "cpp": playouts / best_of(lambda: _cpp_bot(playouts, 1).step(GAME.new_initial_state()))}
+    if with_slow:
+        rates["port"] = playouts / best_of(port)
+        rates["python"] = playouts / best_of(lambda: _python_bot(playouts, 1).step(GAME.new_initial_state()))
+    return rates
 
-    return {"ours": playouts / best_of(ours), "port": playouts / best_of(port),
-            "openspiel": playouts / best_of(openspiel)}
+
+def _match(name: str, ours, peer, games: int, playouts: int) -> Result:
+    match = tournament(ConnectFour(), ours, lambda board, seed: OpenSpielPlayer(peer(playouts, seed)),
+                       games=games, seed=2015, progress=sys.stderr.isatty(), desc=name)
+    low, high = wilson(match.score, match.games)
+    return Result(f"score vs {name}, {playouts} playouts/move", 100 * match.score, "%",
+                  peer=f"{match.games} games: W{match.wins} D{match.draws} L{match.losses}",
+                  goal=f">= 50 % (95 % CI {100 * low:.1f}-{100 * high:.1f} %)")
 
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--playouts", type=int, default=3000, help="playouts per timed search (each of the three)")
-    parser.add_argument("--games", type=int, default=100, help="games against OpenSpiel's bot")
-    parser.add_argument("--match-playouts", type=int, default=50, help="playouts per move in the match")
-    parser.add_argument("--C", type=float, default=0.7,
-                        help="our exploration constant in the match; OpenSpiel's uct_c=1.4 acts on rewards in "
-                             "[-1, 1], which is C=0.7 on our [0, 1] scale")
+    parser.add_argument("--games", type=int, default=100, help="games of the readable search against the Python bot")
+    parser.add_argument("--match-playouts", type=int, default=50, help="playouts per move in that match")
+    parser.add_argument("--cpp-games", type=int, default=400, help="games of the compiled search against the C++ bot")
+    parser.add_argument("--cpp-match-playouts", type=int, default=1000, help="playouts per move in that match")
     args = parser.parse_args(argv)
 
-    rates = playouts_per_second(args.playouts)
-    n = args.match_playouts
-    match = tournament(ConnectFour(), mcts(playouts=n, C=args.C),
-                       lambda board, seed: OpenSpielPlayer(board, seed, n),
-                       games=args.games, seed=2015, progress=sys.stderr.isatty(), desc="vs OpenSpiel")
-    results = [
-        Result("C4 playouts/s, empty board: ours vs article design", rates["ours"], "playouts/s",
-               peer="article design (port)", peer_value=rates["port"], goal=">= 10x"),
-        Result("C4 playouts/s, empty board: ours vs OpenSpiel", rates["ours"], "playouts/s",
-               peer="OpenSpiel MCTSBot", peer_value=rates["openspiel"], goal=">= 1x"),
-        Result(f"score vs OpenSpiel MCTSBot, {n} playouts/move, C={args.C:g}", 100 * match.score, "%",
-               peer=f"{match.games} games: W{match.wins} D{match.draws} L{match.losses}", goal=">= 50 %"),
+    results = []
+    for i, n in enumerate(BUDGETS):
+        r = playouts_per_second(n, with_slow=i == 0)
+        at = f"{n:,} playouts"
+        if i == 0:
+            results += [
+                Result(f"C4 playouts/s, {at}: readable vs article design", r["readable"], "playouts/s",
+                       peer="article design (port)", peer_value=r["port"], goal=">= 10x"),
+                Result(f"C4 playouts/s, {at}: readable vs OpenSpiel Python", r["readable"], "playouts/s",
+                       peer="OpenSpiel MCTSBot (Python)", peer_value=r["python"], goal=">= 1x"),
+            ]
+        results += [
+            Result(f"C4 playouts/s, {at}: compiled vs OpenSpiel C++", r["fast"], "playouts/s",
+                   peer="pyspiel.MCTSBot (C++)", peer_value=r["cpp"], goal=">= 1x"),
+            Result(f"C4 playouts/s, {at}: readable vs OpenSpiel C++", r["readable"], "playouts/s",
+                   peer="pyspiel.MCTSBot (C++)", peer_value=r["cpp"], goal="(for reference)"),
+        ]
+    results += [
+        _match("OpenSpiel Python MCTSBot", mcts(playouts=args.match_playouts, C=C), _python_bot,
+               args.games, args.match_playouts),
+        _match("OpenSpiel C++ MCTSBot", fast_mcts(playouts=args.cpp_match_playouts, C=C), _cpp_bot,
+               args.cpp_games, args.cpp_match_playouts),
     ]
     report("mcts", results)
-    print(f"ratios: {rates['ours'] / rates['port']:.1f}x the article's design, "
-          f"{rates['ours'] / rates['openspiel']:.1f}x OpenSpiel; score {100 * match.score:.1f}% "
-          f"({match.wins} wins, {match.draws} draws, {match.losses} losses in {match.games} games)")
 
 
 if __name__ == "__main__":

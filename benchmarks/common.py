@@ -53,7 +53,7 @@ def machine() -> dict[str, object]:
     except OSError:
         pass
     return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(),
-            "platform": platform.platform()}
+            "platform": platform.platform(), "load": [round(x, 2) for x in os.getloadavg()]}
 
 
 def best_of(func: Callable[[], object], repeat: int = 3) -> float:
@@ -66,6 +66,17 @@ def best_of(func: Callable[[], object], repeat: int = 3) -> float:
     return min(times)
 
 
+def wilson(score: float, n: int, z: float = 1.96) -> tuple[float, float]:
+    """Wilson score interval (95 % for ``z = 1.96``) for a proportion ``score`` observed over ``n`` trials.
+
+    A match score counts a draw as half a win; read as a proportion of ``n`` games this interval is a
+    little wider than needed (draws have less variance than a coin flip), so it errs on the safe side.
+    """
+    centre = (score + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * (score * (1 - score) / n + z * z / (4 * n * n)) ** 0.5
+    return centre - half, centre + half
+
+
 def _fmt(v: float | None) -> str:
     if v is None:
         return "-"
@@ -75,13 +86,17 @@ def _fmt(v: float | None) -> str:
 def report(article: str, results: list[Result]) -> Path:
     """Print a table of ``results`` and write them to ``build/bench/<article>.json``."""
     host = machine()
-    print(f"{article} on {host['cpu']} ({host['cores']} cores), Python {host['python']}")
-    header = f"{'measure':<46} {'ours':>12} {'unit':<10} {'peer':<24} {'peer value':>12} {'ratio':>8}  goal"
+    load = ", ".join(f"{x:.2f}" for x in host["load"])
+    print(f"{article} on {host['cpu']} ({host['cores']} cores, load average {load} at the end), "
+          f"Python {host['python']}")
+    w = max([46] + [len(r.name) for r in results])
+    pw = max([24] + [len(r.peer or "") for r in results])
+    header = f"{'measure':<{w}} {'ours':>12} {'unit':<11} {'peer':<{pw}} {'peer value':>12} {'ratio':>8}  goal"
     print(header)
     print("-" * len(header))
     for r in results:
         ratio = f"{r.ratio:.2f}x" if r.ratio is not None else "-"
-        print(f"{r.name:<46} {_fmt(r.value):>12} {r.unit:<10} {r.peer or '-':<24} "
+        print(f"{r.name:<{w}} {_fmt(r.value):>12} {r.unit:<11} {r.peer or '-':<{pw}} "
               f"{_fmt(r.peer_value):>12} {ratio:>8}  {r.goal or ''}")
     out = BUILD / "bench" / f"{article}.json"
     out.parent.mkdir(parents=True, exist_ok=True)

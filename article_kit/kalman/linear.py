@@ -2,16 +2,19 @@
 
 State vectors are rows of shape ``(..., n)`` and covariances ``(..., n, n)``: every leading
 dimension is a batch of independent filters, and model matrices without batch dimensions are shared
-by all of them. :func:`predict` and :func:`update` check their arguments on every call;
-:class:`KalmanFilter` checks the model once when it is set and then only the measurements, which
-keeps a single small filter cheap. A large batch (``COLUMNS_FROM`` filters or more) with a shared
+by all of them. :func:`predict` and :func:`update` check their arguments on every call: one small
+filter (``n, m <= 2``) given as float64 arrays passes cheap checks in closed form (:func:`_plain_predict`,
+:func:`_plain_update`), which accept only what the full checks accept; anything else gets the full
+checks and their errors. :class:`KalmanFilter` checks the model once when it is set and then only the
+measurements. A large batch (``COLUMNS_FROM`` filters or more) with a shared
 model is stepped in a column layout, one contiguous row of filters per matrix entry
 (:func:`_update_columns`), which :class:`KalmanFilter` keeps between steps.
 """
 from __future__ import annotations
 
+import functools
 import math
-import sys
+import weakref
 from dataclasses import dataclass
 from typing import Any
 
@@ -24,6 +27,7 @@ from article_kit.kalman.consistency import nis as _nis
 
 
 _F64 = np.dtype(np.float64)
+_NDARRAY = np.ndarray
 
 
 def _t(a: np.ndarray) -> np.ndarray:
@@ -101,54 +105,81 @@ def _as_rows(c: np.ndarray, batch: tuple[int, ...], shape: tuple[int, ...]) -> n
     return c.T.reshape(batch + shape)
 
 
-def _refcounts_as_expected() -> bool:
-    """Whether this interpreter counts references as :meth:`_Pool.take` assumes (CPython 3.11/3.12 do).
+class _Buffer:
+    """A result buffer of a :class:`_Pool`: the array, whether an attribute holds it, and its loan."""
 
-    If a future interpreter counted the loop variable differently, a buffer still held by the caller
-    could look free; then the pool never reuses result buffers (slower, never wrong).
-    """
-    bufs = [np.empty(1)]
-    free = [sys.getrefcount(b) == 3 for b in bufs]
-    held = bufs[0][:]
-    busy = [sys.getrefcount(b) == 3 for b in bufs]
-    del held
-    return free == [True] and busy == [False]
+    __slots__ = ("array", "held", "loan")
 
+    def __init__(self, array: np.ndarray) -> None:
+        self.array = array
+        self.held = True
+        self.loan: weakref.ref | None = None
 
-_REUSE = _refcounts_as_expected()
+    def free(self) -> bool:
+        """Neither held by an attribute nor on loan (the loan and every view of it are gone)."""
+        return not self.held and (self.loan is None or self.loan() is None)
 
 
 class _Pool:
     """Column buffers that a filter reuses from step to step instead of allocating them afresh.
 
-    At ten thousand filters every column array is hundreds of kilobytes, and allocating fresh ones
-    each step costs more in page faults than the arithmetic. :meth:`scratch` buffers stay internal
-    to one step. :meth:`take` hands out result buffers (new state, covariance, gain...) that the
-    filter's attributes then expose as views; a buffer is handed out again only when nothing else
-    refers to it (its CPython reference count shows only the pool's own reference; every numpy view
-    refers to the array that owns its memory), so an ``x`` or ``P`` read from the filter, or any view of
-    it, is never overwritten by later steps.
+    At ten thousand filters every column array is hundreds of kilobytes, and allocating fresh ones each
+    step costs more than the arithmetic. :meth:`scratch` buffers stay internal to one step. Result
+    buffers (new state, covariance, gain...) follow one ownership rule:
+
+    - the pool owns them; :meth:`take` gives one to an attribute of the filter, which *holds* it until
+      the attribute gets another value (:meth:`release`);
+    - the caller never sees a buffer itself, only a *loan* (:meth:`lend`): an array on the buffer's
+      memory made through the buffer protocol, ``np.asarray(memoryview(buffer))``. A loan does not own
+      its memory and its base is not an array, so numpy makes every view of it (a slice, a transpose, a
+      reshape...) refer to the loan, never to the buffer; a weak reference to the loan tells the pool
+      when the loan and everything made from it are gone;
+    - :meth:`take` reuses a buffer only when it is neither held nor on loan.
+
+    So a value read from the filter, or any view of it, keeps its contents as long as the caller keeps
+    it, and a loop that keeps nothing cycles through two buffers per attribute.
     """
 
     #: Result buffers kept per shape: the old and the new value of each of a step's six results
     #: (``x``, ``P``, ``y``, ``S``, ``S^-1``, ``K``), which may share a shape. Beyond this many in use
-    #: at once (results held by the caller), further buffers are allocated without being kept.
+    #: at once (results kept by the caller), further buffers are allocated and never reused.
     KEEP = 12
 
     def __init__(self) -> None:
-        self._results: dict[tuple[int, ...], list[np.ndarray]] = {}
+        self._results: dict[tuple[int, ...], list[_Buffer]] = {}
+        self._by_id: dict[int, _Buffer] = {}
         self._scratch: dict[str, np.ndarray] = {}
 
     def take(self, shape: tuple[int, ...]) -> np.ndarray:
-        """A float64 buffer of ``shape`` that nothing outside the pool refers to (contents undefined)."""
-        bufs = self._results.setdefault(shape, [])
-        for b in bufs:
-            if _REUSE and sys.getrefcount(b) == 3:  # the list, the loop variable and getrefcount's argument
-                return b
-        b = np.empty(shape)
-        if len(bufs) < self.KEEP:
-            bufs.append(b)
-        return b
+        """A float64 buffer of ``shape``, now held (contents undefined): a free one, or a new one."""
+        buffers = self._results.setdefault(shape, [])
+        for b in buffers:
+            if b.free():
+                b.held, b.loan = True, None
+                return b.array
+        array = np.empty(shape)
+        if len(buffers) < self.KEEP:
+            buffers.append(b := _Buffer(array))
+            self._by_id[id(array)] = b
+        return array
+
+    def release(self, array: np.ndarray) -> None:
+        """The attribute holding ``array`` has moved on (loans of it stay valid)."""
+        b = self._by_id.get(id(array))
+        if b is not None and b.array is array:
+            b.held = False
+
+    def lend(self, array: np.ndarray) -> np.ndarray:
+        """What the caller may see of ``array``: its loan (a buffer the pool does not keep is never
+        reused, so it is shown as it is)."""
+        b = self._by_id.get(id(array))
+        if b is None or b.array is not array:
+            return array
+        loan = None if b.loan is None else b.loan()
+        if loan is None:
+            loan = np.asarray(memoryview(array))
+            b.loan = weakref.ref(loan)
+        return loan
 
     def scratch(self, name: str, shape: tuple[int, ...]) -> np.ndarray:
         """A float64 work buffer private to one step, kept under ``name`` (contents undefined)."""
@@ -256,6 +287,8 @@ def _correct(x, P, y, H, R, joseph, HT=None, eye=None, kron_H=None):
                               _to_columns(y, batch, (m,)), H, R, joseph)
         return tuple(np.ascontiguousarray(_as_rows(c, batch, shape))
                      for c, shape in zip(out, ((n,), (n, n), (m, m), (m, m), (n, m))))
+    if x.ndim == 1 and P.ndim == 2 and y.ndim == 1 and H.ndim == 2 and R.ndim == 2:
+        return _correct_one(x, P, y, H, R, joseph)
     if HT is None:
         HT = _t(H)
     PHt = _rmul(P, HT)
@@ -269,6 +302,35 @@ def _correct(x, P, y, H, R, joseph, HT=None, eye=None, kron_H=None):
     else:
         P = P - K @ _t(PHt)
     P = P + _t(P)
+    P *= 0.5
+    return x, P, S, S_inv, K
+
+
+@functools.cache
+def _eye(n: int) -> np.ndarray:
+    """The identity of size ``n``, made once (read-only)."""
+    eye = np.eye(n)
+    eye.flags.writeable = False
+    return eye
+
+
+def _correct_one(x, P, y, H, R, joseph):
+    """:func:`_correct` for one filter (``x`` of shape ``(n,)``): the same products in the same order,
+    written with ``ndarray.dot``, which costs half of what ``@`` does on matrices this small."""
+    HT = H.T
+    PHt = P.dot(HT)
+    S = H.dot(P).dot(HT)
+    S += R
+    S_inv = 1.0 / S if S.shape == (1, 1) else inv_spd(S)
+    K = PHt.dot(S_inv)
+    x = x + K.dot(y)
+    if joseph:
+        A = _eye(x.shape[0]) - K.dot(H)
+        P = A.dot(P).dot(A.T)
+        P += K.dot(R).dot(K.T)
+    else:
+        P = P - K.dot(PHt.T)
+    P = P + P.T
     P *= 0.5
     return x, P, S, S_inv, K
 
@@ -310,13 +372,100 @@ def _check_model(x, P, F=None, Q=None, B=None, u=None, H=None, R=None, z=None):
     return out
 
 
-def _plain_vector(v: Any, shape: tuple[int]) -> bool:
-    """Cheap acceptance of an already valid unbatched vector (a float64 array, finite): the hot path.
+def _plain(arrays: tuple[Any, ...], shapes: tuple[tuple[int, ...], ...]) -> list[list[float]] | None:
+    """The entries of already valid unbatched arguments, accepted by cheap checks: the hot path.
 
-    ``v @ v`` is finite exactly when every entry is, unless it overflows, in which case the full
-    check runs and accepts the vector anyway.
+    Each argument must be a float64 array of exactly its shape; all their entries are summed as Python
+    floats, and that sum is finite only if every entry is (a sum that overflows sends the arguments to
+    the full checks, which accept them). Returns each argument's entries as a flat list, or None, which
+    never means invalid, only "check them the full way".
     """
-    return type(v) is np.ndarray and v.shape == shape and v.dtype is _F64 and math.isfinite(v.dot(v))
+    values, total = [], 0.0
+    for a, shape in zip(arrays, shapes):
+        if type(a) is not _NDARRAY or a.dtype is not _F64 or a.shape != shape:
+            return None
+        v = a.tolist() if a.ndim == 1 else a.ravel().tolist()
+        total += sum(v)
+        values.append(v)
+    return values if math.isfinite(total) else None
+
+
+def _small_covariance(v: list[float], definite: bool) -> bool:
+    """Whether the full check accepts the finite covariance with entries ``v`` (size 1 or 2): closed forms.
+
+    Symmetry is the full check's rule (largest ``|a - a^T|`` entry within ``SYMMETRY_RTOL`` of the largest
+    entry). Like LAPACK, definiteness reads the lower triangle ``[[p, .], [r, s]]``: semi-definite is
+    ``p, s >= 0`` and ``p s - r^2 >= 0``; positive definite (what the Cholesky factorisation needs) asks
+    ``p s - r^2 > 1e-10 p s``, a margin far above the rounding of either computation. False (also for a
+    matrix nearer the boundary) sends the matrix to the full check.
+    """
+    if len(v) == 1:
+        return v[0] > 0.0 if definite else v[0] >= 0.0
+    p, q, r, s = v
+    if q != r and abs(q - r) > checks.SYMMETRY_RTOL * max(abs(p), abs(q), abs(r), abs(s)):
+        return False
+    det = p * s - r * r
+    return p >= 0.0 and s >= 0.0 and (det > 1e-10 * p * s if definite else det >= 0.0)
+
+
+#: Model matrices the cheap checks accepted, by role and shape: the bytes of the last one. A model is
+#: usually the same from step to step, and comparing its bytes costs less than checking its values
+#: again; a matrix with other contents is checked afresh (and, if it passes, remembered instead).
+_ACCEPTED: dict[tuple[str, tuple[int, ...]], bytes] = {}
+
+
+def _plain_model(a: Any, role: str, shape: tuple[int, ...], covariance: bool | None) -> bool:
+    """:func:`_plain` for a model matrix, remembered in :data:`_ACCEPTED`; ``covariance`` is None for
+    any finite matrix, else the ``definite`` of :func:`_small_covariance`."""
+    if type(a) is not _NDARRAY or a.dtype is not _F64 or a.shape != shape:
+        return False
+    key, data = (role, shape), a.tobytes()
+    if _ACCEPTED.get(key) == data:
+        return True
+    v = _plain((a,), (shape,))
+    if v is None or (covariance is not None and not _small_covariance(v[0], covariance)):
+        return False
+    _ACCEPTED[key] = data
+    return True
+
+
+def _plain_state(x: np.ndarray, P: Any, v: Any, k: int) -> bool:
+    """:func:`_plain` for a step's changing arguments, written out: the state ``x`` (an array of shape
+    ``(n,)``), its covariance ``P`` (``(n, n)``, by :func:`_small_covariance`) and ``v``, the control or the
+    measurement (``(k,)``; None for none)."""
+    n = x.shape[0]
+    if x.dtype is not _F64 or type(P) is not _NDARRAY or P.dtype is not _F64 or P.shape != (n, n):
+        return False
+    p = P.ravel().tolist()
+    total = sum(x.tolist()) + sum(p)
+    if v is not None:
+        if type(v) is not _NDARRAY or v.dtype is not _F64 or v.shape != (k,):
+            return False
+        total += sum(v.tolist())
+    return math.isfinite(total) and _small_covariance(p, False)
+
+
+def _plain_predict(x: Any, P: Any, F: Any, Q: Any, B: Any, u: Any) -> bool:
+    """Whether :func:`predict` got one small filter (``x`` of shape ``(n,)``, ``n <= 2``) of valid float
+    arrays, by the cheap checks above; if not, the full checks decide."""
+    if type(x) is not _NDARRAY or x.ndim != 1 or x.shape[0] > 2 or (B is None) != (u is None):
+        return False
+    n = x.shape[0]
+    if not (_plain_model(F, "F", (n, n), None) and _plain_model(Q, "Q", (n, n), False)):
+        return False
+    if B is None:
+        return _plain_state(x, P, None, 0)
+    return (type(B) is _NDARRAY and B.ndim == 2 and _plain_model(B, "B", B.shape, None)
+            and _plain_state(x, P, u, B.shape[1]))
+
+
+def _plain_update(x: Any, P: Any, z: Any, H: Any, R: Any) -> bool:
+    """:func:`_plain_predict` for the arguments of :func:`update` (``H`` of shape ``(m, n)``, ``m, n <= 2``)."""
+    if type(x) is not _NDARRAY or x.ndim != 1 or x.shape[0] > 2 or type(H) is not _NDARRAY or H.ndim != 2:
+        return False
+    m, n = H.shape
+    return (m <= 2 and n == x.shape[0] and _plain_model(H, "H", (m, n), None)
+            and _plain_model(R, "R", (m, m), True) and _plain_state(x, P, z, m))
 
 
 def _measurement(z: Any, m: int, why: str) -> np.ndarray:
@@ -341,6 +490,11 @@ def predict(x: Any, P: Any, F: Any, Q: Any, B: Any = None, u: Any = None) -> tup
     Returns:
         The predicted (prior) ``(x, P)``, with the broadcast batch shape of the arguments.
     """
+    if _plain_predict(x, P, F, Q, B, u):  # one small filter of float arrays: checked cheaply
+        x = F.dot(x) if B is None else F.dot(x) + B.dot(u)  # F x + B u
+        P = F.dot(P).dot(F.T)
+        P += Q  # F P F^T + Q
+        return x, P
     a = _check_model(x, P, F=F, Q=Q, B=B, u=u)
     return _predict(a["x"], a["P"], a["F"], a["Q"], a.get("B"), a.get("u"))
 
@@ -356,6 +510,8 @@ def update(x: Any, P: Any, z: Any, H: Any, R: Any, *, joseph: bool = True) -> tu
     Returns:
         The posterior ``(x, P)``.
     """
+    if _plain_update(x, P, z, H, R):  # one small filter of float arrays: checked cheaply
+        return _correct_one(x, P, z - H.dot(x), H, R, joseph)[:2]
     a = _check_model(x, P, H=H, R=R, z=z)
     x, P = a["x"], a["P"]
     y = a["z"] - _apply(a["H"], x)
@@ -386,9 +542,9 @@ class _Lazy:
 
     Reading gives rows (a view of the columns when those are current, so reading costs no copy);
     assigning rows discards the columns. :class:`KalmanFilter` keeps large batches in columns between
-    steps, so that a loop of ``predict`` and ``update`` never converts back and forth. The columns come
-    from the filter's :class:`_Pool`, which reuses a buffer only once nothing refers to it, so a view
-    read here keeps its values however many steps follow.
+    steps, so that a loop of ``predict`` and ``update`` never converts back and forth. The columns are
+    buffers of the filter's :class:`_Pool`, held while they are the attribute's value and read only
+    through a loan, so a view read here keeps its values however many steps follow.
     """
 
     def __set_name__(self, owner: type, name: str) -> None:
@@ -399,12 +555,18 @@ class _Lazy:
             return self
         cols = obj.__dict__.get(self.cols)
         if cols is not None:
-            return _as_rows(cols[0], obj._batch, cols[1])
+            return _as_rows(obj._pool.lend(cols[0]), obj._batch, cols[1])
         return obj.__dict__.get(self.rows)
 
     def __set__(self, obj: Any, value: Any) -> None:
+        self._release(obj)
         obj.__dict__[self.rows] = value
         obj.__dict__[self.cols] = None
+
+    def _release(self, obj: Any) -> None:
+        cols = obj.__dict__.get(self.cols)
+        if cols is not None:
+            obj._pool.release(cols[0])
 
     def columns(self, obj: Any, shape: tuple[int, ...]) -> np.ndarray:
         """The attribute as columns, converting (and keeping) the rows' copy if needed."""
@@ -414,6 +576,8 @@ class _Lazy:
         return cols[0]
 
     def set_columns(self, obj: Any, value: np.ndarray, shape: tuple[int, ...]) -> None:
+        """Make ``value`` (a buffer the filter's pool gave out) the attribute, releasing the previous one."""
+        self._release(obj)
         obj.__dict__[self.cols] = (value, shape)
         obj.__dict__[self.rows] = None
 
@@ -499,7 +663,7 @@ class _FilterBase:
         out: dict[str, np.ndarray] = {}
 
         def record(k: int, name: str, value: np.ndarray) -> None:
-            # copied into the history at once, so that no step's buffers are held (see _Pool)
+            # copied into the history at once, so that no loan outlives the step (see _Pool)
             if k == 0:
                 out[name] = np.empty((T,) + value.shape, value.dtype)
             elif value.shape != out[name].shape[1:]:
@@ -613,7 +777,7 @@ class KalmanFilter(_FilterBase):
         if (self.B is None) != (u is None):
             raise InputError("this filter has a control matrix B, so predict needs u" if u is None else
                              "this filter has no control matrix B; pass B to the constructor", field="u")
-        if u is not None and not _plain_vector(u, self._u_shape):
+        if u is not None and _plain((u,), (self._u_shape,)) is None:
             u = checks.vector(u, "u", self._u_shape[0], f"k = {self._u_shape[0]} columns of B")
         if self._lean():
             d = self.__dict__
@@ -641,7 +805,7 @@ class KalmanFilter(_FilterBase):
 
     def update(self, z: Any) -> tuple[np.ndarray, np.ndarray]:
         """Eqs. 18-19 with the filter's ``H`` and ``R``; returns the posterior ``(x, P)``."""
-        if not _plain_vector(z, self._z_shape):
+        if _plain((z,), (self._z_shape,)) is None:
             z = _measurement(z, self.m, f"m = {self.m} rows of H")
         if self._lean():
             return self._lean_update(z)
