@@ -8,6 +8,9 @@
 - :mod:`.models`: the article's robot and a simulator; :mod:`.scenario`: the runs the notebook shows.
 - :mod:`.figures` and :mod:`.recordings`: the pictures and rerun recordings (they import the above,
   never the other way round).
+- Notebook 03's helpers: :mod:`.report` (numbered figures, the seed table, the errata), :mod:`.source`
+  (the filter's own source on the page), :mod:`.explore` (the Q-against-R panel and the animation) and
+  :mod:`.solutions` (worked exercises).
 """
 from article_kit.kalman.consistency import Consistency, chi2_bounds, consistency, log_likelihood, nees, nis
 from article_kit.kalman.ekf import ExtendedKalmanFilter

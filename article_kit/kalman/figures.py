@@ -1,8 +1,11 @@
 """The article's pictures, drawn from the library: blobs, prediction, noise, sensors, products, the filter at work.
 
 Colours follow the article where it names them: the prediction's blob is pink (Okabe-Ito reddish
-purple), the measurement's green, their product blue. Every figure is registered with
-:mod:`article_kit.export` at the size it is drawn.
+purple), the measurement's green, their product blue; every pair of series also differs in line
+style or marker, so the figures read in greyscale. Every figure is registered with
+:mod:`article_kit.export` at the size it is drawn. Print rule: no text under 6 pt. Mathtext shrinks
+sub- and superscripts to 70 %, so small labels write indices with Unicode characters (``Pₖ₋₁``,
+``Hᵀ``) at full size, and mathtext with indices is kept to text of 9 pt and more.
 """
 from __future__ import annotations
 
@@ -11,12 +14,14 @@ from matplotlib.axes import Axes
 from matplotlib.colors import to_rgb
 from matplotlib.figure import Figure
 from matplotlib.patches import FancyArrowPatch, FancyBboxPatch, Polygon
+from matplotlib.ticker import FuncFormatter
 
 from article_kit import style
 from article_kit.export import register_figure
 from article_kit.kalman.consistency import chi2_bounds
-from article_kit.kalman.gaussian import ellipse, gaussian_product, multiply, mvn_pdf, pdf, product_scale
-from article_kit.kalman.scenario import landmark_run, robot_monte_carlo, robot_run
+from article_kit.kalman.gaussian import (ellipse, eq11_as_printed, gaussian_product, multiply, mvn_pdf, pdf,
+                                         product_scale)
+from article_kit.kalman.scenario import landmark_run, robot_monte_carlo, robot_run, robot_seeds
 
 PINK, GREEN, BLUE = style.COLORS["purple"], style.COLORS["green"], style.COLORS["blue"]
 GREY, BLACK, ORANGE = style.COLORS["grey"], style.COLORS["black"], style.COLORS["orange"]
@@ -72,8 +77,7 @@ def plot_gaussian_blobs() -> Figure:
             _ellipse(ax, MEAN, cov, "white", k, linewidth=0.8, linestyle="-" if k == 1 else "--")
         _state_axes(ax, title, extent)
         r = cov[0, 1] / np.sqrt(cov[0, 0] * cov[1, 1])
-        ax.text(0.03, 0.95, rf"$\Sigma_{{pp}}={cov[0, 0]:g}$, $\Sigma_{{vv}}={cov[1, 1]:g}$, "
-                            rf"$\Sigma_{{pv}}={cov[0, 1]:g}$ ($\rho={r:.1f}$)",
+        ax.text(0.03, 0.95, f"Σₚₚ = {cov[0, 0]:g}, Σᵥᵥ = {cov[1, 1]:g}, Σₚᵥ = {cov[0, 1]:g} (ρ = {r:.1f})",
                 transform=ax.transAxes, va="top", color="white", fontsize=7)
     return fig
 
@@ -97,23 +101,23 @@ def plot_prediction(seed: int = 4) -> Figure:
     new = pts @ F_STEP.T
     for a, b in zip(pts[::4], new[::4]):
         left.add_patch(FancyArrowPatch(a, b, arrowstyle="-|>", mutation_scale=6, color=GREY, linewidth=0.5))
-    left.scatter(pts[:, 0], pts[:, 1], s=4, color=BLUE, label=r"$\hat x_{k-1}$ samples")
-    left.scatter(new[:, 0], new[:, 1], s=4, color=PINK, label=r"$F\,\hat x_{k-1}$")
-    _ellipse(left, mean0, prior, BLUE, label=r"$P_{k-1}$")
-    _ellipse(left, mean1, moved, PINK, label=r"$F P_{k-1} F^T$")
+    left.scatter(pts[:, 0], pts[:, 1], s=5, color=BLUE, marker="o", label="states at k−1")
+    left.scatter(new[:, 0], new[:, 1], s=7, color=PINK, marker="^", label="moved by F")
+    _ellipse(left, mean0, prior, BLUE, label="Pₖ₋₁")
+    _ellipse(left, mean1, moved, PINK, linestyle="-.", label="F Pₖ₋₁ Fᵀ")
     extent = (-6.0, 4.5, -1.8, 3.8)
     _state_axes(left, "$F$ moves the blob", extent)
-    left.legend(loc="lower right", fontsize=6)
+    left.legend(loc="lower right", fontsize=7)
 
-    _ellipse(right, mean1, moved, PINK, label=r"$F P F^T$")
+    _ellipse(right, mean1, moved, PINK, linestyle="-.", label="F P Fᵀ")
     for c in new[::5]:
         _ellipse(right, c, Q_STEP, GREY, linewidth=0.5, n_sigma=1.0)
-    right.scatter(new[::5, 0], new[::5, 1], s=4, color=PINK)
-    _ellipse(right, mean1, moved + Q_STEP, ORANGE, linestyle="--", label=r"$F P F^T + Q$")
-    right.plot([], [], color=GREY, linewidth=0.5, label=r"$Q$ around a state (1$\sigma$)")
+    right.scatter(new[::5, 0], new[::5, 1], s=7, color=PINK, marker="^")
+    _ellipse(right, mean1, moved + Q_STEP, ORANGE, linestyle="--", label="F P Fᵀ + Q")
+    right.plot([], [], color=GREY, linewidth=0.5, label="Q around a state (1σ)")
     _state_axes(right, "$Q$ widens it", extent)
     right.set_ylabel("")
-    right.legend(loc="lower right", fontsize=6)
+    right.legend(loc="lower right", fontsize=7)
     return fig
 
 
@@ -140,17 +144,17 @@ def plot_sensor_model() -> Figure:
     mu, S0 = H_SENSOR @ X_PRIOR, H_SENSOR @ P_PRIOR @ H_SENSOR.T
     ext2 = (-3.0, 7.0, -15.0, 25.0)
     _density(right, mu, S0, ext2, color=PINK, alpha=0.7)
-    _ellipse(right, mu, S0, PINK, label=r"$H\hat x_k$, $HP_kH^T$")
-    _ellipse(right, mu, S0 + R_SENSOR, PINK, linestyle="--", label=r"$+\,R_k$: readings to expect")
+    _ellipse(right, mu, S0, PINK, label="H x̂ₖ, H Pₖ Hᵀ")
+    _ellipse(right, mu, S0 + R_SENSOR, PINK, linestyle="--", label="+ Rₖ: readings to expect")
     _density(right, Z_READING, R_SENSOR, ext2, color=GREEN, alpha=0.6)
-    _ellipse(right, Z_READING, R_SENSOR, GREEN, label=r"$\mathcal{N}(z_k, R_k)$")
+    _ellipse(right, Z_READING, R_SENSOR, GREEN, linestyle=":", linewidth=1.4, label="N(zₖ, Rₖ): the reading")
     right.plot(*Z_READING, "+", color=GREEN, markersize=6)
     right.set_xlim(ext2[0], ext2[1])
     right.set_ylim(ext2[2], ext2[3])
     right.set_xlabel("reading 1: position (m)")
     right.set_ylabel("reading 2: wheel speed (counts/s)")
     right.set_title("readings: $H$ and $R$")
-    right.legend(loc="lower right", fontsize=6)
+    right.legend(loc="lower right", fontsize=7)
     return fig
 
 
@@ -164,19 +168,20 @@ def plot_gaussian_product_1d(mu0: float = 0.0, var0: float = 4.0, mu1: float = 3
     fig, ax = style.figure("column")
     x = np.linspace(min(mu0, mu1) - 3.5 * np.sqrt(max(var0, var1)), max(mu0, mu1) + 3.5 * np.sqrt(max(var0, var1)), 600)
     mu, var = gaussian_product(mu0, var0, mu1, var1)
-    printed = var0 * var0**2 / (var0 + var1)
-    ax.plot(x, pdf(x, mu0, var0), color=PINK, linestyle="-", label=r"prediction $\mu_0, \sigma_0^2$")
-    ax.plot(x, pdf(x, mu1, var1), color=GREEN, linestyle="--", label=r"measurement $\mu_1, \sigma_1^2$")
+    printed = eq11_as_printed(var0, var1)
+    ax.plot(x, pdf(x, mu0, var0), color=PINK, linestyle="-", label="prediction μ₀, σ₀²")
+    ax.plot(x, pdf(x, mu1, var1), color=GREEN, linestyle="--", label="measurement μ₁, σ₁²")
     ax.plot(x, pdf(x, mu0, var0) * pdf(x, mu1, var1), color=BLACK, linestyle=":", label="raw product")
     ax.fill_between(x, pdf(x, mu, var), color=BLUE, alpha=0.25, linewidth=0)
-    ax.plot(x, pdf(x, mu, var), color=BLUE, linestyle="-", label=rf"renormalised: $\sigma^2={var:.2g}$")
-    ax.plot(x, pdf(x, mu, printed), color=GREY, linestyle="-.", label=rf"printed eq. 11: $\sigma^2={printed:.3g}$")
-    ax.set_xlabel("$x$")
+    ax.plot(x, pdf(x, mu, var), color=BLUE, linestyle="-", linewidth=1.6, label=f"renormalised, σ² = {var:.2g}")
+    ax.plot(x, pdf(x, mu, printed), color=GREY, linestyle="-.", label=f"eq. 11 as printed, σ² = {printed:.3g}")
+    ax.set_xlabel("x")
     ax.set_ylabel("density")
-    ax.set_ylim(0, 1.25 * pdf(mu, mu, var))
-    ax.legend(loc="upper left", fontsize=5.5)
-    ax.text(0.98, 0.97, f"area of raw\nproduct {product_scale(mu0, var0, mu1, var1):.3f}", transform=ax.transAxes,
-            ha="right", va="top", fontsize=6)
+    ax.set_ylim(0, 1.1 * pdf(mu, mu, var))
+    fig.legend(loc="outside lower center", ncols=2, fontsize=6.5, handlelength=2.2, frameon=False,
+               columnspacing=1.0)
+    ax.text(0.03, 0.97, f"area of the raw\nproduct: {product_scale(mu0, var0, mu1, var1):.3f}",
+            transform=ax.transAxes, ha="left", va="top", fontsize=6.5)
     return fig
 
 
@@ -193,18 +198,18 @@ def plot_gaussian_product_2d() -> Figure:
     _density(ax, mu0, S0, ext, color=PINK, alpha=0.6)
     _density(ax, Z_READING, R_SENSOR, ext, color=GREEN, alpha=0.6)
     _density(ax, mean, cov, ext, color=BLUE, alpha=0.8)
-    _ellipse(ax, mu0, S0, PINK, label=r"$\mu_0, \Sigma_0$ (prediction)")
-    _ellipse(ax, Z_READING, R_SENSOR, GREEN, linestyle="--", label=r"$\mu_1, \Sigma_1$ (reading)")
-    _ellipse(ax, mean, cov, BLUE, linewidth=1.4, label=r"product $\mu', \Sigma'$")
+    _ellipse(ax, mu0, S0, PINK, label="prediction\nμ₀, Σ₀")
+    _ellipse(ax, Z_READING, R_SENSOR, GREEN, linestyle="--", label="reading\nμ₁, Σ₁")
+    _ellipse(ax, mean, cov, BLUE, linewidth=1.6, linestyle="-.", label="product\nμ′, Σ′")
     ax.set_xlim(ext[0], ext[1])
     ax.set_ylim(ext[2], ext[3])
     ax.set_xlabel("position reading (m)")
     ax.set_ylabel("wheel speed (counts/s)")
-    ax.legend(loc="lower right", fontsize=5.5)
+    fig.legend(loc="outside right upper", fontsize=6.5, handlelength=2.2, frameon=False)
     return fig
 
 
-def _box(ax: Axes, xy: tuple[float, float], w: float, h: float, text: str, color: str, fontsize: float = 7.0) -> None:
+def _box(ax: Axes, xy: tuple[float, float], w: float, h: float, text: str, color: str, fontsize: float = 9.0) -> None:
     x, y = xy
     ax.add_patch(FancyBboxPatch((x - w / 2, y - h / 2), w, h, boxstyle="round,pad=0.02,rounding_size=0.03",
                                 facecolor=color, edgecolor=BLACK, linewidth=0.6, alpha=0.9))
@@ -220,44 +225,49 @@ def _arrow(ax: Axes, a: tuple[float, float], b: tuple[float, float], **kw) -> No
                          "model and the known control (eq. 7), then corrected with the measurement (eqs. 18-19); "
                          "the result feeds the next step.")
 def plot_information_flow() -> Figure:
-    """The article's closing diagram: predict (eq. 7) and update (eqs. 18-19) in a loop."""
+    """The article's closing diagram: predict (eq. 7) and update (eqs. 18-19) in a loop.
+
+    The equations are set at 9 pt so that their sub- and superscripts (70 %) stay above 6 pt in print.
+    """
     fig = style.new_figure("two_column_tall")
     ax = fig.add_subplot()
     ax.set_xlim(0, 1)
     ax.set_ylim(0, 1)
     ax.axis("off")
     light = {"state": "#DCEBF5", "predict": "#F5DDE9", "update": "#D5EFE6", "input": "#F2F2F2"}
-    _box(ax, (0.14, 0.78), 0.22, 0.14, "previous estimate\n" r"$\hat x_{k-1},\ P_{k-1}$", light["state"])
-    _box(ax, (0.5, 0.78), 0.34, 0.2, "predict (eq. 7)\n" r"$\hat x_k = F_k \hat x_{k-1} + B_k u_k$" "\n"
+    _box(ax, (0.13, 0.74), 0.22, 0.15, "previous estimate\n" r"$\hat x_{k-1},\ P_{k-1}$", light["state"])
+    _box(ax, (0.5, 0.74), 0.40, 0.2, "predict (eq. 7)\n" r"$\hat x_k = F_k \hat x_{k-1} + B_k u_k$" "\n"
          r"$P_k = F_k P_{k-1} F_k^T + Q_k$", light["predict"])
-    _box(ax, (0.86, 0.78), 0.22, 0.14, "prior\n" r"$\hat x_k,\ P_k$", light["state"])
-    _box(ax, (0.5, 0.33), 0.42, 0.26, "update (eqs. 18-19)\n" r"$K = P_k H_k^T (H_k P_k H_k^T + R_k)^{-1}$" "\n"
+    _box(ax, (0.87, 0.74), 0.2, 0.15, "prior\n" r"$\hat x_k,\ P_k$", light["state"])
+    _box(ax, (0.51, 0.33), 0.44, 0.28, "update (eqs. 18-19)\n" r"$K = P_k H_k^T (H_k P_k H_k^T + R_k)^{-1}$" "\n"
          r"$\hat x_k' = \hat x_k + K (z_k - H_k \hat x_k)$" "\n" r"$P_k' = P_k - K H_k P_k$", light["update"])
-    _box(ax, (0.14, 0.33), 0.22, 0.14, "posterior\n" r"$\hat x_k',\ P_k'$", light["state"])
-    _box(ax, (0.5, 0.945), 0.5, 0.04, r"model $F_k$, unknown forces $Q_k$, control $B_k,\ u_k$", light["input"], 6.5)
-    _box(ax, (0.84, 0.08), 0.26, 0.1, "measurement $z_k$\n" r"sensor $H_k$, noise $R_k$", light["input"], 6.5)
-    _arrow(ax, (0.25, 0.78), (0.33, 0.78))
-    _arrow(ax, (0.67, 0.78), (0.75, 0.78))
-    _arrow(ax, (0.5, 0.92), (0.5, 0.885))
-    _arrow(ax, (0.86, 0.71), (0.71, 0.38), connectionstyle="arc3,rad=-0.2")
-    _arrow(ax, (0.71, 0.1), (0.66, 0.2), connectionstyle="arc3,rad=-0.1")
-    _arrow(ax, (0.29, 0.33), (0.25, 0.33))
-    _arrow(ax, (0.14, 0.4), (0.14, 0.71))
-    ax.text(0.12, 0.555, "next step\n$k \\leftarrow k+1$", ha="right", va="center", fontsize=6.5)
+    _box(ax, (0.13, 0.33), 0.18, 0.15, "posterior\n" r"$\hat x_k',\ P_k'$", light["state"])
+    _box(ax, (0.5, 0.935), 0.66, 0.06, r"model $F_k$, unknown forces $Q_k$, control $B_k,\ u_k$", light["input"])
+    _box(ax, (0.84, 0.08), 0.26, 0.12, "measurement $z_k$\n" r"sensor $H_k$, noise $R_k$", light["input"])
+    _arrow(ax, (0.24, 0.74), (0.29, 0.74))
+    _arrow(ax, (0.71, 0.74), (0.76, 0.74))
+    _arrow(ax, (0.5, 0.90), (0.5, 0.855))
+    _arrow(ax, (0.87, 0.66), (0.74, 0.40), connectionstyle="arc3,rad=-0.2")
+    _arrow(ax, (0.76, 0.15), (0.71, 0.2), connectionstyle="arc3,rad=-0.1")
+    _arrow(ax, (0.28, 0.33), (0.23, 0.33))
+    _arrow(ax, (0.13, 0.41), (0.13, 0.66))
+    ax.text(0.115, 0.535, "next step\n$k \\leftarrow k+1$", ha="right", va="center", fontsize=8)
     return fig
 
 
 @register_figure("kalman", "robot_run", size="two_column_tall",
-                 caption="The robot of the article: GPS readings (10 m), the true position and velocity, and "
-                         "the filter's estimate. Middle and bottom: its error with the 2-sigma envelope the "
-                         "filter claims.", steps=120, seed=2015)
+                 caption="One run of the article's robot (seed 2015): errors of the GPS readings (10 m) and "
+                         "of the filter's estimate. Middle and bottom: the estimate's error with the 2-sigma "
+                         "envelope the filter claims, and the share of steps inside it in this run and over "
+                         "60 seeds.", steps=120, seed=2015)
 def plot_robot_run(steps: int = 120, seed: int = 2015) -> Figure:
-    """A run of eqs. 7, 18 and 19 against simulated truth."""
+    """A run of eqs. 7, 18 and 19 against simulated truth, with the 60-seed share inside 2 sigma beside it."""
     run = robot_run(steps, seed)
+    many = robot_seeds(range(60), steps=steps)
     fig, (top, mid, bot) = style.figure("two_column_tall", 3, 1, sharex=True)
     h, t = run.history, run.t
     top.plot(t, run.zs[:, 0] - run.truth[:, 0], ".", color=GREEN, markersize=3, label="GPS reading")
-    top.plot(t, h.x_post[:, 0] - run.truth[:, 0], color=BLUE, label="estimate")
+    top.plot(t, h.x_post[:, 0] - run.truth[:, 0], color=BLUE, linewidth=1.2, label="estimate")
     top.axhline(0.0, color=BLACK, linewidth=0.6, label="truth")
     top.set_ylabel("position - truth (m)")
     top.set_title("errors of GPS alone and of the filter")
@@ -269,12 +279,13 @@ def plot_robot_run(steps: int = 120, seed: int = 2015) -> Figure:
         ax.axhline(0.0, color=BLACK, linewidth=0.5)
         inside = np.mean(np.abs(e) <= 2 * s)
         ax.set_ylabel(f"{'position' if i == 0 else 'velocity'} error ({unit})")
-        ax.text(0.99, 0.95, f"{inside:.0%} of steps inside", transform=ax.transAxes, ha="right", va="top", fontsize=6)
+        ax.text(0.99, 0.95, f"inside 2σ: {inside:.0%} of steps in this run, {np.mean(many.inside[:, i]):.0%} "
+                            f"over 60 seeds", transform=ax.transAxes, ha="right", va="top", fontsize=6.5)
         ax.legend(loc="lower right", ncol=2)
     a = run.us[:, 0]
     twin = bot.twinx()
     twin.step(t, a, where="post", color=ORANGE, linewidth=0.8, linestyle="--")
-    twin.set_ylabel("command $a$ (m/s$^2$)", color=ORANGE)
+    twin.set_ylabel("command a (m/s²)", color=ORANGE)
     twin.spines["right"].set_visible(True)
     bot.set_xlabel("time (s)")
     return fig
@@ -296,6 +307,7 @@ def plot_nees(runs: int = 100, steps: int = 120) -> Figure:
         ax.plot(t, getattr(good, attr).mean(axis=1), color=BLUE, label="true $Q$")
         ax.plot(t, getattr(bad, attr).mean(axis=1), color=style.COLORS["red"], linestyle="--", label="$Q/100$")
         ax.set_yscale("log")
+        ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _pos: f"{v:g}"))
         ax.set_xlabel("step")
         ax.set_ylabel(f"mean {name} over {runs} runs")
         ax.set_title(f"{name} ({dof} degree{'s' if dof > 1 else ''} of freedom)")

@@ -4,7 +4,8 @@ The product of two Gaussian densities is an unnormalised Gaussian:
 ``N(x; mu0, var0) N(x; mu1, var1) = c N(x; mu, var)`` with ``c = N(mu0; mu1, var0 + var1)``.
 The article's eq. 11 prints the variance as ``var0 * var0**2 / (var0 + var1)``; the minus sign is
 missing: ``var = var0 - var0**2 / (var0 + var1) = var0 var1 / (var0 + var1)``, which is what its own
-eq. 13 (``var0 - k var0``) says.
+eq. 13 (``var0 - k var0``) says. :func:`eq11_as_printed` keeps the misprint so that the errata can be
+tested: it scales as a variance squared and is sometimes larger, sometimes smaller than ``var0``.
 """
 from __future__ import annotations
 
@@ -45,6 +46,17 @@ def gaussian_product(mu0: Any, var0: Any, mu1: Any, var1: Any) -> tuple[Any, Any
     mu0, mu1 = (checks.finite(checks.array(v, n), n) for v, n in ((mu0, "mu0"), (mu1, "mu1")))
     k = var0 / (var0 + var1)
     return _result(mu0 + k * (mu1 - mu0)), _result(var0 - k * var0)
+
+
+def eq11_as_printed(var0: Any, var1: Any) -> Any:
+    """The variance of eq. 11 *as the magazine prints it*, ``var0 * var0**2 / (var0 + var1)`` (a misprint).
+
+    Multiplying both variances by ``c`` multiplies this by ``c**2``, so it has the units of a variance
+    squared; it exceeds ``var0`` only when ``var0**2 > var0 + var1`` (``4, 1`` give 12.8, but
+    ``0.49, 1.21`` give 0.069). The correct variance is the second value of :func:`gaussian_product`.
+    """
+    var0, var1 = _positive(var0, "var0"), _positive(var1, "var1")
+    return _result(var0 * var0**2 / (var0 + var1))
 
 
 def product_scale(mu0: Any, var0: Any, mu1: Any, var1: Any) -> Any:

@@ -2,12 +2,15 @@
 
 - :func:`robot_run`: the article's robot on a line, driven by a known acceleration command, measured by
   a GPS of about 10 m, filtered with eqs. 7, 18 and 19.
+- :func:`robot_seeds`: the same run repeated over many seeds, so that a result is reported with its
+  spread rather than from one lucky draw.
 - :func:`robot_monte_carlo`: many such runs at once (one batched filter) for the NEES and NIS tests.
 - :func:`landmark_run`: the planar robot tracked by the extended filter from range and bearing.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -59,16 +62,88 @@ def _steps(steps: int) -> int:
     return int(steps)
 
 
-def robot_run(steps: int = 120, seed: int = 2015, dt: float = 1.0, accel_std: float = 0.05,
-              gps_std: float = 10.0) -> RobotRun:
-    """Simulate the article's robot for ``steps`` steps and filter its GPS readings."""
+#: The unknown acceleration of the worked run (m/s^2): a gentle push, a quarter of the 0.2 m/s^2 that
+#: the one-step illustration of eq. 7 uses so that its Q is visible in two decimals.
+ACCEL_STD = 0.05
+#: The GPS noise (m): the article's "accurate to about 10 meters".
+GPS_STD = 10.0
+
+
+def _scale(value: float, name: str) -> float:
+    if not (np.isfinite(value) and value > 0):
+        raise InputError("must be a positive finite number", field=name, value=value)
+    return float(value)
+
+
+def robot_run(steps: int = 120, seed: int = 2015, dt: float = 1.0, accel_std: float = ACCEL_STD,
+              gps_std: float = GPS_STD, q_scale: float = 1.0, r_scale: float = 1.0) -> RobotRun:
+    """Simulate the article's robot for ``steps`` steps and filter its GPS readings.
+
+    ``accel_std`` and ``gps_std`` are the world's true noise levels; the filter assumes ``q_scale``
+    times the true ``Q`` and ``r_scale`` times the true ``R`` (1 and 1: it knows the world exactly).
+    """
     steps = _steps(steps)
+    q_scale, r_scale = _scale(q_scale, "q_scale"), _scale(r_scale, "r_scale")
     model = robot(dt, accel_std, gps_std)
     us = command(steps, dt)
     truth, zs = simulate(model, X0_TRUE, steps, np.random.default_rng(seed), us=us)
-    kf = KalmanFilter(X0_GUESS, P0, model.F, model.H, model.Q, model.R, B=model.B)
+    kf = KalmanFilter(X0_GUESS, P0, model.F, model.H, model.Q * q_scale, model.R * r_scale, B=model.B)
     return RobotRun(model=model, t=np.arange(1, steps + 1) * dt, us=us, truth=truth, zs=zs,
                     history=kf.run(zs, us))
+
+
+@dataclass(frozen=True)
+class SeedStudy:
+    """The worked run repeated over many seeds: one row per seed.
+
+    ``gps_rms`` ``(S,)`` is the RMS error of the raw GPS readings; ``rms`` ``(S, 2)`` the RMS position and
+    velocity error of the estimate after the first ``settle`` steps; ``inside`` ``(S, 2)`` the fraction
+    of all steps whose error lies within the filter's own 2-sigma band; ``claimed`` ``(2,)`` the filter's
+    final 1-sigma (the same for every seed: ``P`` does not depend on the readings).
+    """
+
+    seeds: np.ndarray
+    settle: int
+    gps_rms: np.ndarray
+    rms: np.ndarray
+    inside: np.ndarray
+    claimed: np.ndarray
+
+    def spread(self, values: np.ndarray) -> dict[str, float]:
+        """Median, 5th and 95th percentile, minimum and maximum over the seeds."""
+        lo, med, hi = np.percentile(values, [5, 50, 95])
+        return {"median": float(med), "p5": float(lo), "p95": float(hi),
+                "min": float(np.min(values)), "max": float(np.max(values))}
+
+    def summary(self) -> dict[str, dict[str, float]]:
+        """:meth:`spread` of each result, plus the mean fraction inside 2 sigma over all seeds' steps."""
+        out = {"gps_rms": self.spread(self.gps_rms),
+               "position_rms": self.spread(self.rms[:, 0]), "velocity_rms": self.spread(self.rms[:, 1]),
+               "position_inside": self.spread(self.inside[:, 0]),
+               "velocity_inside": self.spread(self.inside[:, 1])}
+        out["position_inside"]["mean"] = float(np.mean(self.inside[:, 0]))
+        out["velocity_inside"]["mean"] = float(np.mean(self.inside[:, 1]))
+        return out
+
+
+def robot_seeds(seeds: Any = range(60), settle: int = 20, **run: Any) -> SeedStudy:
+    """:func:`robot_run` for every seed in ``seeds`` (keyword arguments go to it); see :class:`SeedStudy`."""
+    seeds = np.asarray(list(seeds), dtype=int)
+    if seeds.size < 2:
+        raise InputError("a spread needs at least two seeds", field="seeds", value=seeds.tolist())
+    if int(settle) != settle or settle < 0:
+        raise InputError("must be a whole number of steps >= 0", field="settle", value=settle)
+    gps, rms, inside, claimed = [], [], [], None
+    for seed in seeds:
+        r = robot_run(seed=int(seed), **run)
+        if settle >= len(r.t):
+            raise InputError(f"must be fewer than the run's {len(r.t)} steps", field="settle", value=settle)
+        gps.append(np.sqrt(np.mean((r.zs[:, 0] - r.truth[:, 0]) ** 2)))
+        rms.append(np.sqrt(np.mean(r.error[int(settle):] ** 2, axis=0)))
+        inside.append(np.mean(np.abs(r.error) <= 2 * r.sigma, axis=0))
+        claimed = r.sigma[-1]
+    return SeedStudy(seeds=seeds, settle=int(settle), gps_rms=np.array(gps), rms=np.array(rms),
+                     inside=np.array(inside), claimed=np.asarray(claimed))
 
 
 @dataclass(frozen=True)
@@ -80,13 +155,15 @@ class MonteCarlo:
 
 
 def robot_monte_carlo(runs: int = 100, steps: int = 120, seed: int = 7, q_scale: float = 1.0,
-                      accel_std: float = 0.05) -> MonteCarlo:
-    """``runs`` independent robots filtered as one batch; the filter assumes ``q_scale`` times the true ``Q``.
+                      accel_std: float = ACCEL_STD, gps_std: float = GPS_STD, r_scale: float = 1.0) -> MonteCarlo:
+    """``runs`` independent robots filtered as one batch; the filter assumes ``q_scale`` times the true ``Q``
+    and ``r_scale`` times the true ``R``.
 
     Each run's initial truth is drawn from the filter's prior ``N(X0_GUESS, P0)``, as the NEES test assumes.
     """
     steps = _steps(steps)
-    model = robot(1.0, accel_std)
+    q_scale, r_scale = _scale(q_scale, "q_scale"), _scale(r_scale, "r_scale")
+    model = robot(1.0, accel_std, gps_std)
     rng = np.random.default_rng(seed)
     us = command(steps)
     x0 = X0_GUESS + rng.standard_normal((int(runs), 2)) * np.sqrt(np.diag(P0))
@@ -95,7 +172,7 @@ def robot_monte_carlo(runs: int = 100, steps: int = 120, seed: int = 7, q_scale:
     for i in range(int(runs)):
         truth[:, i], zs[:, i] = simulate(model, x0[i], steps, rng, us=us)
     kf = KalmanFilter(np.broadcast_to(X0_GUESS, (int(runs), 2)), np.broadcast_to(P0, (int(runs), 2, 2)),
-                      model.F, model.H, model.Q * q_scale, model.R, B=model.B)
+                      model.F, model.H, model.Q * q_scale, model.R * r_scale, B=model.B)
     hist = kf.run(zs, np.broadcast_to(us[:, None, :], (steps, int(runs), 1)))
     return MonteCarlo(nees=nees(truth - hist.x_post, hist.P_post), nis=hist.nis)
 

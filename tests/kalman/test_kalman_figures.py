@@ -32,7 +32,7 @@ def test_product_figure_plots_the_corrected_variance():
     fig = figures.plot_gaussian_product_1d(0.0, 4.0, 3.0, 1.0)
     lines = {ln.get_label(): ln for ln in fig.axes[0].get_lines()}
     blue = lines[next(k for k in lines if k.startswith("renormalised"))]
-    grey = lines[next(k for k in lines if k.startswith("printed"))]
+    grey = lines[next(k for k in lines if k.startswith("eq. 11 as printed"))]
     assert blue.get_ydata().max() == pytest.approx(pdf(2.4, 2.4, 0.8), rel=1e-4)
     assert grey.get_ydata().max() == pytest.approx(pdf(2.4, 2.4, 12.8), rel=1e-3)
 

@@ -1,0 +1,50 @@
+"""Worked solutions to the exercises of notebook 03 (kept out of the notebook; the tests run them).
+
+1. :func:`two_readings`: give the robot a second sensor, a wheel odometer that reads its velocity, so each
+   step has two readings (``m = 2``), and compare it with the GPS alone over many seeds.
+2. :func:`misprinted_filter`: a 1-D filter of a constant that uses eq. 11 as printed instead of eq. 13:
+   what happens to its variance over four readings?
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from article_kit.kalman.gaussian import eq11_as_printed, gaussian_product
+from article_kit.kalman.linear import KalmanFilter
+from article_kit.kalman.models import LinearModel, robot, simulate
+from article_kit.kalman.scenario import ACCEL_STD, GPS_STD, P0, X0_GUESS, X0_TRUE, command
+
+
+@dataclass(frozen=True)
+class TwoReadings:
+    """Median over the seeds of the RMS errors (after 20 s), GPS alone and GPS with the odometer."""
+
+    gps_only: tuple[float, float]
+    with_odometer: tuple[float, float]
+
+
+def two_readings(odometer_std: float = 0.1, seeds: range = range(30)) -> TwoReadings:
+    """Exercise 1: ``H = I`` (position from the GPS, velocity from the odometer), ``R = diag(10², σ_odo²)``."""
+    gps = robot(1.0, ACCEL_STD, GPS_STD)
+    both = LinearModel(F=gps.F, Q=gps.Q, B=gps.B, H=np.eye(2), R=np.diag([GPS_STD**2, odometer_std**2]))
+    us = command(120)
+    out = {}
+    for name, model in (("gps", gps), ("both", both)):
+        rms = []
+        for seed in seeds:
+            truth, zs = simulate(model, X0_TRUE, 120, np.random.default_rng(seed), us=us)
+            hist = KalmanFilter(X0_GUESS, P0, model.F, model.H, model.Q, model.R, B=model.B).run(zs, us)
+            rms.append(np.sqrt(np.mean((truth - hist.x_post)[20:] ** 2, axis=0)))
+        out[name] = tuple(float(v) for v in np.median(rms, axis=0))
+    return TwoReadings(gps_only=out["gps"], with_odometer=out["both"])
+
+
+def misprinted_filter(var0: float, reading_var: float, readings: int = 4) -> tuple[list[float], list[float]]:
+    """Exercise 2: the variance after each of ``readings`` readings, with eq. 13 and with eq. 11 as printed."""
+    right, wrong = [float(var0)], [float(var0)]
+    for _ in range(int(readings)):
+        right.append(float(gaussian_product(0.0, right[-1], 0.0, reading_var)[1]))
+        wrong.append(float(eq11_as_printed(wrong[-1], reading_var)))
+    return right, wrong

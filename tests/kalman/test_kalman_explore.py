@@ -1,0 +1,94 @@
+"""The Q-against-R panel and the animation: set the controls, check the output moves as the model says."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from matplotlib.figure import Figure
+
+from article_kit.display import TableOutput
+from article_kit.errors import InputError
+from article_kit.kalman import explore
+from article_kit.kalman.report import errata_table, seed_table, show, KINDS, ERRATA
+from article_kit.kalman.scenario import robot_run, robot_seeds
+
+
+@pytest.fixture(scope="module")
+def panel():
+    return explore.q_r_panel()
+
+
+def _nees(panel) -> float:
+    return float(panel.result[1].rows[3][1].split(":")[0])
+
+
+def test_default_panel_is_the_worked_run_and_consistent(panel):
+    fig, tab = panel.set(sigma_a=0.05, gps_std=10.0, q_scale=1.0, r_scale=1.0)
+    assert isinstance(fig, Figure) and isinstance(tab, TableOutput)
+    assert tab.rows[0][1] == "1.87 m"              # seed 2015's RMS, as section 6 prints it
+    assert tab.rows[1][1] == "3.08 m"              # the filter's final 1-sigma
+    assert _nees(panel) == pytest.approx(2.00, abs=0.01)
+    assert not tab.marked
+
+
+def test_a_filter_that_believes_in_a_calm_world_fails_nees(panel):
+    panel.set(sigma_a=0.05, gps_std=10.0, q_scale=0.01, r_scale=1.0)
+    assert _nees(panel) == pytest.approx(32.43, abs=0.01)      # section 7's number
+    assert panel.result[1].marked == {(3, 1)}
+    r = explore.q_r(q_scale=0.01)
+    assert r.run.sigma[-1, 0] < 2.0 and not r.passed
+
+
+def test_an_overcautious_filter_claims_too_much_uncertainty(panel):
+    panel.set(sigma_a=0.05, gps_std=10.0, q_scale=1.0, r_scale=10.0)
+    assert _nees(panel) < 1.0                               # errors far smaller than claimed
+    assert explore.q_r(r_scale=10.0).run.sigma[-1, 0] > explore.q_r().run.sigma[-1, 0]
+
+
+def test_a_better_gps_gives_a_smaller_error_and_band(panel):
+    coarse, fine = explore.q_r(gps_std=10.0), explore.q_r(gps_std=2.0)
+    assert fine.run.sigma[-1, 0] < 0.5 * coarse.run.sigma[-1, 0]
+    assert fine.rms < coarse.rms
+    assert fine.passed and coarse.passed
+
+
+def test_a_windier_world_widens_the_band():
+    assert explore.q_r(sigma_a=0.3).run.sigma[-1, 0] > 1.5 * explore.q_r(sigma_a=0.05).run.sigma[-1, 0]
+
+
+def test_panel_refuses_values_outside_its_controls(panel):
+    with pytest.raises(InputError):
+        panel.set(q_scale=0.5)
+    with pytest.raises(InputError):
+        panel.set(gps_std=100.0)
+
+
+def test_animation_frames_and_size():
+    anim = explore.run_animation(frames=8)
+    assert len(anim.frames) == 8
+    assert len(set(anim.frames)) == 8                       # every frame differs: the run moves
+    assert sum(map(len, anim.frames)) < 2_000_000
+
+
+def test_seed_table_marks_the_lucky_seed():
+    tab = seed_table(robot_run(), robot_seeds(range(60)), 2015)
+    assert tab.rows[1][1] == "1.87 m" and tab.rows[1][2] == "3.08 m"
+    assert (1, 1) in tab.marked and (0, 1) not in tab.marked
+
+
+def test_errata_table_has_every_kind_and_marks_the_misprints():
+    tab = errata_table()
+    kinds = [r[0] for r in tab.rows]
+    assert [k for k in KINDS if k in kinds] == list(KINDS)
+    assert kinds == sorted(kinds, key=KINDS.index)
+    misprints = [i for i, r in enumerate(tab.rows) if r[0] == "misprint"]
+    assert {(i, 2) for i in misprints} == tab.marked
+    eq11 = next(r for r in tab.rows if r[1] == "eq. 11")
+    assert "12.8" in eq11[3] and "0.069" in eq11[3] and "0.349" in eq11[3]
+    assert sum(e.second_pass for e in ERRATA) >= 5
+
+
+def test_show_numbers_and_names_a_registered_figure():
+    out = show("gaussian_product_1d", "3.4")
+    assert out.anchor == "fig-3-4" and out.name == "kalman/gaussian_product_1d"
+    with pytest.raises(InputError):
+        show("no_such_figure", "3.1")
