@@ -129,6 +129,40 @@ def cash_flow(model: Product, channel: str, payment_terms_days: int = 0) -> Cash
     return CashFlow(months, flows)
 
 
+@dataclass(frozen=True)
+class KeyMonths:
+    """When the cash position of one schedule turns, and why (amounts in dollars, outflows positive).
+
+    ``cm_paid``: the month the CM invoice (``cm_invoice``) is paid; ``first_receipt``: the first month
+    money from sales comes in; ``trough``: the month of the lowest cash position, ``low`` that position.
+    ``receipts_by_cm``: the net cash from sales (receipts minus selling costs) that has come in by the end
+    of the month the invoice is paid. The trough falls on the invoice's month when ``receipts_by_cm`` is
+    smaller than ``cm_invoice`` and before the first receipt otherwise: once more has come in than the
+    invoice takes out, the low point is the one before sales began.
+    """
+
+    cm_paid: int
+    first_receipt: int
+    trough: int
+    low: float
+    cm_invoice: float
+    receipts_by_cm: float
+
+
+def key_months(model: Product, channel: str, payment_terms_days: int = 0) -> KeyMonths:
+    """:class:`KeyMonths` of :func:`cash_flow` ``(model, channel, payment_terms_days)``."""
+    cf = cash_flow(model, channel, payment_terms_days)
+    invoice = -cf.flows["CM invoice"]
+    cm_paid = int(cf.months[np.nonzero(invoice)[0][0]])
+    revenue = cf.flows["Revenue"]
+    first = int(cf.months[np.nonzero(revenue)[0][0]])
+    upto = cf.months <= cm_paid
+    from_sales = revenue + cf.flows["Selling costs"]
+    received = float(np.sum(from_sales[upto & (cf.months >= first)])) if first <= cm_paid else 0.0
+    return KeyMonths(cm_paid=cm_paid, first_receipt=first, trough=cf.trough_month,
+                     low=float(cf.cumulative.min()), cm_invoice=float(invoice.sum()), receipts_by_cm=received)
+
+
 def _months(days: int) -> int:
     return int(round(days / DAYS_PER_MONTH))
 

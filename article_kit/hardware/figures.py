@@ -19,12 +19,43 @@ from .uncertainty import monte_carlo, tornado
 C = style.COLORS
 CHANNEL_COLORS = {"direct": C["blue"], "online": C["orange"], "retail": C["green"]}
 CHANNEL_LABELS = {"direct": "Direct", "online": "Online retail", "retail": "Physical retail"}
+#: Per channel, a marker and a hatch as well as a colour, so that channels stay apart in greyscale.
+CHANNEL_MARKERS = {"direct": "o", "online": "s", "retail": "^"}
+CHANNEL_HATCHES = {"direct": "", "online": "//", "retail": ".."}
 
 
 def _dollars(suffix: str = "", decimals: int = 0) -> FuncFormatter:
     def fmt(x: float, _pos: int) -> str:
         return f"{'-' if x < 0 else ''}${abs(x):,.{decimals}f}{suffix}"
     return FuncFormatter(fmt)
+
+
+def _units() -> FuncFormatter:
+    """Volume ticks as 5k, 10k, 1M: plain text (a log axis's default 10^4 sets its exponent at 70 %, under 6 pt)."""
+    def fmt(x: float, _pos: int) -> str:
+        if x >= 1e6:
+            return f"{x / 1e6:g}M"
+        return f"{x / 1e3:g}k" if x >= 1e3 else f"{x:g}"
+    return FuncFormatter(fmt)
+
+
+#: The cost stack's groups: each is one band with its own colour and hatch, so bands stay apart in
+#: greyscale (fourteen single lines would need fourteen colours). A label not listed joins "Other".
+STACK_GROUPS: dict[str, tuple[str, ...]] = {
+    "BOM": ("BOM",),
+    "Assembly, CM margin, scrap, duties": ("Assembly Labor", "CM Profit Margin", "Scrap Rate", "Duties"),
+    "Freight, 3PL, returns": ("Freight", "3PL", "Returns"),
+    "Fixed costs (amortised)": ("Fixed costs (amortised)",),
+    "Development (amortised)": ("Development (amortised)",),
+    "Retail fees (insurance, display, load-in)": ("Insurance", "Display/Placement Cost", "Load-in Cost"),
+    "Marketing/Sales": ("Marketing/Sales",),
+}
+STACK_STYLE: dict[str, tuple[str, str]] = {
+    "BOM": (C["blue"], ""), "Assembly, CM margin, scrap, duties": (C["sky"], "//"),
+    "Freight, 3PL, returns": (C["green"], ".."), "Fixed costs (amortised)": (C["orange"], "xx"),
+    "Development (amortised)": (C["red"], "\\\\"), "Retail fees (insurance, display, load-in)": (C["yellow"], "++"),
+    "Marketing/Sales": (C["purple"], "oo"), "Other": (C["grey"], "--"),
+}
 
 
 def _model(model: Product | None) -> Product:
@@ -52,7 +83,8 @@ def plot_cost_waterfall(model: Product | None = None) -> Figure:
             level = value
             ax.text(i, value + 1.5, f"${value:.2f}", ha="center", va="bottom", fontsize=6.5)
         else:
-            ax.bar(i, value, bottom=level, color=C["orange"], width=0.7)
+            ax.bar(i, value, bottom=level, color=C["orange"], width=0.7, hatch="//", edgecolor=C["black"],
+                   linewidth=0.3)
             ax.text(i, level + value + 1.5, f"+{value:.2f}", ha="center", va="bottom", fontsize=6)
             level += value
     ax.axhline(float(m.msrp), color=C["black"], linestyle="--", linewidth=0.8)
@@ -76,7 +108,8 @@ def plot_channel_profit(model: Product | None = None) -> Figure:
     gross = [float(e["gross_profit"]) / 1e3 for e in econ.values()]
     net = [float(e["net_profit"]) / 1e3 for e in econ.values()]
     ax.bar(x - 0.18, gross, width=0.36, color=C["blue"], label="gross profit")
-    ax.bar(x + 0.18, net, width=0.36, color=C["red"], label="net of development")
+    ax.bar(x + 0.18, net, width=0.36, color=C["red"], hatch="//", edgecolor=C["black"], linewidth=0.3,
+           label="net of development")
     ax.axhline(0, color=C["black"], linewidth=0.6)
     ax.set_xticks(x, [CHANNEL_LABELS.get(k, k) for k in econ])
     ax.yaxis.set_major_formatter(_dollars(suffix="k"))
@@ -86,9 +119,9 @@ def plot_channel_profit(model: Product | None = None) -> Figure:
 
 
 @register_figure("hardware", "break_even", size="two_column",
-                 caption="Net profit of a run against its size, per channel. Solid: the 5,000-unit inputs, where "
-                         "only fixed and development costs are spread thinner; dashed: the scale model. Dots mark "
-                         "break-even.")
+                 caption="Net profit of a run against its size, per channel (one marker shape each). Solid: the "
+                         "5,000-unit inputs, where only fixed and development costs are spread thinner; dashed, "
+                         "open markers: the scale model. Dots on the zero line mark break-even.")
 def plot_break_even(model: Product | None = None) -> Figure:
     """Net profit versus production volume with and without scale effects, break-even volumes marked."""
     m = _model(model)
@@ -97,9 +130,12 @@ def plot_break_even(model: Product | None = None) -> Figure:
     for ch in m.channel_specs:
         color = CHANNEL_COLORS.get(ch, C["grey"])
         label = CHANNEL_LABELS.get(ch, ch)
-        ax.plot(volumes, net_profit_curve(m, ch, volumes) / 1e6, color=color, linestyle="-", label=label)
+        marker = CHANNEL_MARKERS.get(ch, "D")
+        ax.plot(volumes, net_profit_curve(m, ch, volumes) / 1e6, color=color, linestyle="-", marker=marker,
+                markersize=3.5, markevery=(10, 40), label=label)
         if m.scale is not None:
             ax.plot(volumes, net_profit_curve(m, ch, volumes, scaled=True) / 1e6, color=color, linestyle="--",
+                    marker=marker, markersize=3.5, markevery=(30, 40), markerfacecolor="white",
                     label=f"{label}, at scale")
         for scaled in (False, True) if m.scale is not None else (False,):
             v = break_even_volume(m, ch, scaled=scaled)
@@ -107,6 +143,7 @@ def plot_break_even(model: Product | None = None) -> Figure:
                 ax.plot([v], [0], "o", color=color, markersize=4)
     ax.axhline(0, color=C["black"], linewidth=0.6)
     ax.set_xscale("log")
+    ax.xaxis.set_major_formatter(_units())
     ax.set_xlabel("units in the production run")
     ax.set_ylabel("net profit")
     ax.yaxis.set_major_formatter(_dollars(suffix="M", decimals=1))
@@ -124,19 +161,24 @@ def plot_cost_stack(model: Product | None = None, channel: str = "retail") -> Fi
     volumes = np.geomspace(5e3, 1e6, 200)
     stack = cost_stack(m, volumes, channel)
     fig, ax = style.figure("two_column")
-    colors = [style.PALETTE[i % len(style.PALETTE)] for i in range(len(stack))]
-    hatches = ["", "//", "", "..", "", "xx", "", "\\\\", "", "++", "", "--", "", "oo"]
+    member = {label: group for group, labels in STACK_GROUPS.items() for label in labels}
+    grouped: dict[str, np.ndarray] = {}
+    for label, values in stack.items():
+        group = member.get(label, "Other")
+        grouped[group] = grouped.get(group, 0.0) + values
     bottom = np.zeros_like(volumes)
-    for i, (label, values) in enumerate(stack.items()):
-        ax.fill_between(volumes, bottom, bottom + values, color=colors[i], alpha=0.85, linewidth=0,
-                        hatch=hatches[i % len(hatches)], label=label)
+    for group, values in grouped.items():
+        color, hatch = STACK_STYLE[group]
+        ax.fill_between(volumes, bottom, bottom + values, facecolor=color, alpha=0.85, edgecolor=C["black"],
+                        linewidth=0.3, hatch=hatch, label=group)
         bottom = bottom + values
     ax.set_xscale("log")
+    ax.xaxis.set_major_formatter(_units())
     ax.set_xlim(volumes[0], volumes[-1])
     ax.set_xlabel("units in the production run")
     ax.set_ylabel("cost per unit")
     ax.yaxis.set_major_formatter(_dollars())
-    ax.legend(loc="upper right", ncols=2, fontsize=6)
+    ax.legend(loc="upper right", ncols=2, fontsize=7)
     return fig
 
 
@@ -152,13 +194,14 @@ def plot_tornado(model: Product | None = None, channel: str = "direct") -> Figur
     for i, b in enumerate(bars):
         lo, hi = b.net_at_low / 1e3, b.net_at_high / 1e3
         ax.barh(i, lo - base, left=base, color=C["sky"], height=0.7)
-        ax.barh(i, hi - base, left=base, color=C["red"], height=0.7)
+        ax.barh(i, hi - base, left=base, color=C["red"], height=0.7, hatch="//", edgecolor=C["black"],
+                linewidth=0.3)
     ax.axvline(base, color=C["black"], linewidth=0.6)
     ax.set_yticks(range(len(bars)), [b.label for b in bars], fontsize=6)
     ax.xaxis.set_major_formatter(_dollars(suffix="k"))
     ax.set_xlabel("net profit of the run")
     ax.bar(0, 0, color=C["sky"], label="input at low end")
-    ax.bar(0, 0, color=C["red"], label="input at high end")
+    ax.bar(0, 0, color=C["red"], hatch="//", edgecolor=C["black"], linewidth=0.3, label="input at high end")
     ax.legend(loc="lower left", fontsize=6)
     return fig
 
@@ -174,7 +217,8 @@ def plot_monte_carlo(model: Product | None = None, n: int = 20_000, seed: int = 
     everything = np.concatenate(list(mc.net_profit.values())) / 1e3
     bins = np.linspace(everything.min(), everything.max(), 60)
     for ch, x in mc.net_profit.items():
-        ax.hist(x / 1e3, bins=bins, histtype="stepfilled", alpha=0.45, color=CHANNEL_COLORS.get(ch),
+        ax.hist(x / 1e3, bins=bins, histtype="stepfilled", alpha=0.45, facecolor=CHANNEL_COLORS.get(ch),
+                edgecolor=CHANNEL_COLORS.get(ch), linewidth=0.8, hatch=CHANNEL_HATCHES.get(ch, "xx"),
                 label=CHANNEL_LABELS.get(ch, ch))
     ax.axvline(0, color=C["black"], linewidth=0.6)
     ax.xaxis.set_major_formatter(_dollars(suffix="k"))

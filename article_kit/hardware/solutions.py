@@ -1,0 +1,59 @@
+"""Worked solutions to the exercises of notebook 05 (kept out of the notebook; the tests run them).
+
+1. :func:`second_product`: a second product file, the *Bolt-o-Phones Pro*: the same file with a $149
+   MSRP, a 10,000-unit run, twelve months of development and one more BOM line (a noise-cancelling
+   chip at $6.50). Which channels make money now, and from how many units?
+2. :func:`retail_break_even_msrp`: the list price at which physical retail breaks even on the first
+   5,000 units, solved in closed form from the channel rule and checked against the model.
+"""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from .breakeven import break_even_volume
+from .inputs import BOLT_O_PHONES, bolt_o_phones, load
+from .model import Product
+
+#: The extra BOM entry of the Pro.
+ANC_CHIP = '''
+[[bom]]
+part_number = "BTHEAD.PCB.003"
+category = "Electronics"
+description = "Noise-cancelling DSP"
+supplier = "Shenzhen Chips Ltd"
+lead_time_weeks = 12
+quantity = 1
+unit_cost = 6.50
+sourcing = "consigned"
+'''
+
+
+def pro_toml() -> str:
+    """The text of the second product file: the Bolt-o-Phones' with four lines changed and one part added."""
+    text = Path(BOLT_O_PHONES).read_text(encoding="utf-8")
+    for key, value in (("name", '"Bolt-o-Phones Pro"'), ("msrp", "149.00"), ("volume", "10000"), ("months", "12")):
+        text, n = re.subn(rf"^{key} = [^\n#]*", f"{key} = {value}", text, count=1, flags=re.M)
+        assert n == 1, key
+    return text + ANC_CHIP
+
+
+def second_product(folder: Path) -> tuple[Product, dict[str, float], dict[str, float | None]]:
+    """Exercise 1: write the Pro's file into ``folder``, load it; return it, net profit and break-even per channel."""
+    path = Path(folder) / "bolt_o_phones_pro.toml"
+    path.write_text(pro_toml(), encoding="utf-8")
+    pro = load(path)
+    return (pro, {ch: float(pro.net_profit(ch)) for ch in pro.channel_specs},
+            {ch: break_even_volume(pro, ch) for ch in pro.channel_specs})
+
+
+def retail_break_even_msrp(model: Product | None = None, channel: str = "retail") -> float:
+    """Exercise 2: the MSRP at which ``channel``'s net profit of the run is zero.
+
+    Net profit = V (MSRP (1 - margin) - fees - fully loaded cost) - development, with fixed fees, so
+    MSRP = (development / V + fees + fully loaded cost) / (1 - margin).
+    """
+    m = bolt_o_phones() if model is None else model
+    econ = m.channel(channel)
+    fees = sum(float(f) for f in econ["fees"].values())
+    return (float(m.development_per_unit()) + fees + float(econ["fully_loaded_unit_cost"])) / (1 - float(econ["margin"]))

@@ -1,0 +1,55 @@
+"""When the cash runs lowest, and why: the trough months of every channel and payment term."""
+from __future__ import annotations
+
+import pytest
+
+import article_kit.hardware as hw
+from article_kit.hardware.cashflow import key_months
+
+
+@pytest.fixture(scope="module")
+def model():
+    return hw.bolt_o_phones()
+
+
+@pytest.mark.parametrize("channel,days,trough,peak", [
+    ("direct", 0, 11, 662_682), ("direct", 90, 13, 518_963), ("direct", 120, 11, 481_622),
+    ("online", 0, 12, 669_728), ("online", 90, 13, 609_124), ("online", 120, 14, 548_520),
+    ("retail", 0, 13, 680_941), ("retail", 90, 13, 680_941), ("retail", 120, 14, 640_570),
+])
+def test_trough_month_and_peak_funding(model, channel, days, trough, peak):
+    k = key_months(model, channel, days)
+    assert k.trough == trough
+    assert -k.low == pytest.approx(peak, abs=1)
+    assert hw.cash_flow(model, channel, days).peak_funding == pytest.approx(peak, abs=1)
+
+
+def test_retail_net_0_and_net_90_share_a_peak_because_retail_pays_after_both(model):
+    zero, ninety = key_months(model, "retail", 0), key_months(model, "retail", 90)
+    # retail partners pay 60 days after a sale: sales start in month 12, the first money in month 14,
+    # after the CM invoice of either schedule (month 10 or 13): by month 13 both have paid the same
+    assert (zero.cm_paid, ninety.cm_paid, zero.first_receipt) == (10, 13, 14)
+    assert zero.low == ninety.low
+    c0, c90 = hw.cash_flow(model, "retail", 0).cumulative, hw.cash_flow(model, "retail", 90).cumulative
+    assert c0[12] == pytest.approx(c90[12])          # month 13 (index 12)
+    assert list(c0[13:]) == pytest.approx(list(c90[13:]))
+
+
+def test_direct_net_120_bottoms_before_sales_because_three_months_of_receipts_outweigh_the_invoice(model):
+    k90, k120 = key_months(model, "direct", 90), key_months(model, "direct", 120)
+    assert k90.cm_invoice == pytest.approx(181_060.42, abs=0.01)       # 5,000 x (BOM + assembly, margin, scrap)
+    # net 90: two months of direct receipts (months 12-13) come in before the invoice, less than it takes out
+    assert k90.receipts_by_cm == pytest.approx(143_718.81, abs=0.01)
+    assert k90.receipts_by_cm < k90.cm_invoice
+    # net 120: three months (12-14), more than the invoice: the low point stays at month 11, before any sale
+    assert k120.receipts_by_cm == pytest.approx(215_578.22, abs=0.01)
+    assert k120.receipts_by_cm > k120.cm_invoice
+    cum = hw.cash_flow(model, "direct", 120).cumulative
+    assert cum[13] > cum[10]                          # month 14 (invoice paid) above month 11
+    assert k120.low == pytest.approx(cum[10])
+
+
+def test_terms_change_the_peak_not_the_result(model):
+    for ch in model.channel_specs:
+        ends = {round(hw.cash_flow(model, ch, d).cumulative[-1], 6) for d in (0, 30, 90, 120)}
+        assert len(ends) == 1

@@ -1,0 +1,102 @@
+"""The economics panel, the rendered tables and the cost-rule listing of notebook 05."""
+from __future__ import annotations
+
+import pytest
+from matplotlib.figure import Figure
+
+from article_kit.display import TableOutput
+from article_kit.errors import InputError
+from article_kit.hardware import explore, report
+from article_kit.hardware.inputs import bolt_o_phones
+from article_kit.hardware.source import cost_rules
+
+
+@pytest.fixture(scope="module")
+def panel():
+    return explore.economics_panel()
+
+
+def _net(tab: TableOutput) -> dict[str, str]:
+    return {r[0]: r[1] for r in tab.rows}
+
+
+def test_default_panel_reproduces_the_article(panel):
+    waterfall, profit, numbers, printed = panel.set(msrp=99.0, volume=5000, online_margin=0.18,
+                                                    retail_margin=0.40, parameter=explore.NONE, factor=1.0)
+    assert isinstance(waterfall, Figure) and isinstance(profit, Figure)
+    assert _net(numbers) == {"Direct": "-$231,526", "Online retail": "-$299,057", "Physical retail": "-$420,457"}
+    assert numbers.rows[0][2] == "10,213 units"
+    assert not printed.marked                      # every printed distribution cell reproduced
+
+
+def test_a_higher_price_raises_every_channel_by_the_price_share(panel):
+    *_, numbers, printed = panel.set(msrp=129.0)
+    # +$30 list price: direct keeps $30 less the 5 % fee = $28.50 a unit, x 5,000 = +$142,500
+    assert _net(numbers)["Direct"] == "-$89,026"
+    # retail keeps 60 % of it: +$18 x 5,000 = +$90,000
+    assert _net(numbers)["Physical retail"] == "-$330,457"
+    assert (1, 1) in printed.marked and printed.rows[1][1] == "$99.00 | $129.00"
+    panel.set(msrp=99.0)
+
+
+def test_volume_spreads_development_and_fixed_costs(panel):
+    *_, numbers, _ = panel.set(volume=20000)
+    r = explore.economics(volume=20000)
+    assert r.net_profit["direct"] == pytest.approx(20000 * (99 - 4.95 - 1.05 * 47.2751625) - 357500 - 96081.25, abs=1e-6)
+    assert numbers.rows[0][2] == "10,213 units"    # break-even does not depend on the run's size
+    panel.set(volume=5000)
+
+
+def test_a_retail_margin_cut_and_any_toml_input(panel):
+    cut = explore.economics(retail_margin=0.30)
+    assert cut.net_profit["retail"] - explore.economics().net_profit["retail"] == pytest.approx(0.10 * 99 * 5000)
+    longer = explore.economics(parameter="development.months", factor=2.0)
+    assert longer.net_profit["direct"] == pytest.approx(-231525.853125 - 337500, abs=1e-6)   # 9 more months of salaries
+    *_, numbers, printed = panel.set(parameter="development.months", factor=2.0)
+    assert _net(numbers)["Direct"] == "-$569,026"
+    assert printed.rows[-1][1].endswith("| -$569,026")
+    panel.set(parameter=explore.NONE, factor=1.0)
+
+
+def test_an_impossible_setting_is_reported_not_raised(panel):
+    out = panel.set(parameter="channel.retail.margin", factor=3.0)
+    assert len(out) == 1 and "channel.retail.margin" in out[0].rows[0][0]
+    panel.set(parameter=explore.NONE, factor=1.0)
+    with pytest.raises(InputError):
+        explore.economics(parameter="channel.retail.margin", factor=3.0)
+
+
+def test_summary_table_comes_after_its_rules():
+    tab = report.summary_table(bolt_o_phones(exact=True))
+    values = {r[0]: r[2] for r in tab.rows}
+    assert values["fully_loaded_unit_cost"] == "$66.49" and values["spent_before_sales"] == "$689,957.06"
+    assert all(r[1] for r in tab.rows)
+
+
+def test_printed_tables_mark_exactly_the_wrong_cells():
+    fixed = report.printed_table("fixed")
+    assert {fixed.rows[i][0] for i, _ in fixed.marked} == {"CM NRE", "EVT and DVT builds"}
+    cells = report.cell_errata_table()
+    assert len(cells.rows) == 26 and {c for _, c in cells.marked} == {3}
+
+
+def test_errata_table_kinds_and_second_pass():
+    tab = report.errata_table()
+    kinds = [r[0] for r in tab.rows]
+    assert kinds == sorted(kinds, key=report.KINDS.index) and set(kinds) == set(report.KINDS)
+    assert sum(r[5] == "yes" for r in tab.rows) == 2
+    assert {(i, 2) for i, k in enumerate(kinds) if k == "misprint"} == tab.marked
+
+
+def test_cash_table_months():
+    rows = {(r[0], r[1]): r for r in report.cash_table(bolt_o_phones()).rows}
+    assert rows["retail", "on delivery"][5] == rows["retail", "net 90"][5] == "13"
+    assert rows["retail", "on delivery"][6] == rows["retail", "net 90"][6] == "$680,941"
+    assert rows["direct", "net 90"][5] == "13" and rows["direct", "net 120"][5] == "11"
+
+
+def test_cost_rules_listing_is_the_source():
+    text = str(cost_rules())
+    assert "def cogs_lines(self)" in text and "def channel(self, name: str)" in text
+    assert 'cost = v[p + "rate"] * (running + v[p + "logistics_per_return"])' in text
+    assert '"""' not in text
