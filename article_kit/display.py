@@ -149,3 +149,79 @@ def table(header: Sequence[str], rows: Iterable[Sequence[Any]], *, caption: str 
           marked: Iterable[tuple[int, int]] = (), notes: str | None = None) -> TableOutput:
     """Rows as a rendered table; ``marked`` holds the (row, column) cells to flag as wrong (0-based, body rows)."""
     return TableOutput(header, rows, caption=caption, marked=marked, notes=notes)
+
+
+class Listing:
+    """Source code as a notebook output: a Python code block (``text/markdown``) with a plain-text fallback.
+
+    Attributes:
+        text: the code shown.
+        origin: where it comes from (``"article_kit.kalman.linear.predict, ..."``), shown as a comment.
+    """
+
+    def __init__(self, text: str, origin: str = "") -> None:
+        self.text = text
+        self.origin = origin
+
+    def _shown(self) -> str:
+        return (f"# from {self.origin}\n" if self.origin else "") + self.text
+
+    def _repr_mimebundle_(self, include: Any = None, exclude: Any = None) -> dict[str, str]:
+        return {"text/markdown": f"```python\n{self._shown()}\n```", "text/plain": self._shown()}
+
+    def __repr__(self) -> str:
+        return self._shown()
+
+    def __len__(self) -> int:
+        return len(self.text.splitlines())
+
+
+def _without_docstring(lines: list[str]) -> list[str]:
+    """Drop the docstring that follows the ``def`` line(s), if there is one."""
+    start = next(i for i, line in enumerate(lines) if line.rstrip().endswith(":")) + 1
+    body = lines[start].strip()
+    if not body.startswith(('"""', "'''")):
+        return lines
+    quote = body[:3]
+    end = start if body.count(quote) >= 2 and len(body) > 3 else next(
+        i for i in range(start + 1, len(lines)) if quote in lines[i])
+    return lines[:start] + lines[end + 1:]
+
+
+def _elide(lines: list[str], marker: str, note: str) -> list[str]:
+    """Replace the block whose first line contains ``marker`` (and everything indented under it)."""
+    i = next(k for k, line in enumerate(lines) if marker in line)
+    indent = len(lines[i]) - len(lines[i].lstrip())
+    j = i + 1
+    while j < len(lines) and (not lines[j].strip() or len(lines[j]) - len(lines[j].lstrip()) > indent):
+        j += 1
+    return lines[:i] + [" " * indent + "# " + note] + lines[j:]
+
+
+def source(*functions: Any, docstrings: bool = False, elide: dict[str, str] | None = None) -> Listing:
+    """The algorithm on the page: the running source of ``functions`` (read with :func:`inspect.getsource`),
+    one after another, so the page and the code cannot drift apart.
+
+    Docstrings are dropped unless asked for; ``elide`` maps a marker to a one-line comment that replaces
+    the block starting on the (single) line containing it, in the functions where it occurs.
+    """
+    import inspect
+    import textwrap
+
+    if not functions:
+        raise InputError("name at least one function to show", field="functions", value=functions)
+    parts = []
+    for func in functions:
+        lines = textwrap.dedent(inspect.getsource(func)).rstrip("\n").split("\n")
+        if not docstrings:
+            lines = _without_docstring(lines)
+        for marker, note in (elide or {}).items():
+            hits = sum(marker in line for line in lines)
+            if hits > 1:
+                raise InputError("an elide marker must occur on one line of the source", field="elide",
+                                 value=marker)
+            if hits:
+                lines = _elide(lines, marker, note)
+        parts.append("\n".join(lines))
+    origin = ", ".join(f"{f.__module__}.{f.__qualname__}" for f in functions)
+    return Listing("\n\n".join(parts), origin)

@@ -11,18 +11,7 @@ import inspect
 import textwrap
 from typing import Any
 
-
-class Listing:
-    """Source text shown as a Python code block (``text/markdown``) with a plain-text fallback."""
-
-    def __init__(self, text: str) -> None:
-        self.text = text
-
-    def _repr_mimebundle_(self, include: Any = None, exclude: Any = None) -> dict[str, str]:
-        return {"text/markdown": f"```python\n{self.text}\n```", "text/plain": self.text}
-
-    def __repr__(self) -> str:
-        return self.text
+from article_kit.display import Listing
 
 
 def _lines(func: Any) -> list[str]:
@@ -45,4 +34,5 @@ def sweep_listing() -> Listing:
     down = down[:cut] + ["    # (moving platforms in the way shorten the fall the same way)", "    return limit"]
     right = _between(_lines(SmoothSim._sweep_x), "if n > 0:", "limit = c * ts - front")
     head = "\n\n# from SmoothSim._sweep_x, moving right:\n"
-    return Listing("\n".join(down) + head + textwrap.dedent("\n".join(right)))
+    return Listing("\n".join(down) + head + textwrap.dedent("\n".join(right)),
+                   "article_kit.platformer.smooth.SmoothSim")

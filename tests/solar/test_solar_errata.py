@@ -23,8 +23,8 @@ def test_listing_is_the_running_source():
     # the page shows the code that runs: every line of each function's body is in the listing
     for fn in (sun.equation_of_time, sun.clock_minus_solar, Scenario.offset):
         body = inspect.getsource(fn).splitlines()[-3:]
-        assert all(line.strip() in shown.code for line in body)
-    assert '"""' not in shown.code                                   # docstrings dropped
+        assert all(line.strip() in shown.text for line in body)
+    assert '"""' not in shown.text                                   # docstrings dropped
     assert 10 <= len(shown) <= 40
     bundle = shown._repr_mimebundle_()
     assert bundle["text/markdown"].startswith("```python") and "def clock_minus_solar" in bundle["text/plain"]
