@@ -159,3 +159,27 @@ def test_strip_widgets_keeps_static_pictures_and_drops_widget_only_outputs():
     outs = nb["cells"][0]["outputs"]
     assert [o.get("data", {}).get("text/plain") for o in outs] == ["Panel", None]
     assert outs[0]["data"] == {"text/plain": "Panel", "text/html": "<img>"}
+
+
+def _sample(x):
+    """A docstring the listing drops."""
+    if x > 1:
+        y = x * 2
+        return y
+    return x
+
+
+def test_source_shows_the_running_code_without_docstring_and_with_elisions():
+    shown = display.source(_sample, elide={"if x > 1:": "(large x doubled)"})
+    assert shown.text.splitlines() == ["def _sample(x):", "    # (large x doubled)", "    return x"]
+    assert shown.origin == "tests.test_views._sample" or shown.origin.endswith("test_views._sample")
+    bundle = shown._repr_mimebundle_()
+    assert bundle["text/markdown"].startswith("```python\n# from ") and bundle["text/markdown"].endswith("```")
+    assert len(display.source(_sample, docstrings=True)) == 6
+
+
+def test_source_refuses_nothing_or_an_ambiguous_marker():
+    with pytest.raises(InputError, match="at least one function"):
+        display.source()
+    with pytest.raises(InputError, match="one line"):
+        display.source(_sample, elide={"return": "x"})
