@@ -15,10 +15,16 @@ export RERUN_NOTEBOOK_ASSET := serve-local
 export PYTHONHASHSEED      := 0
 export PYTHONPYCACHEPREFIX := $(CURDIR)/build/cache/pycache
 export NUMBA_CACHE_DIR     := $(CURDIR)/build/cache/numba
+# rerun's CLI keeps its analytics config and event queue under the XDG folders (it ignores
+# RERUN_ANALYTICS); RERUN_ENV points them into build/cache, where `rerun analytics disable` ran once
+# ($(RERUN_OFF)), so the CLI writes nothing under $HOME and reports nothing. Only the commands that
+# may run the CLI get it (not exported: pip reads its user config from XDG_CONFIG_HOME).
+RERUN_ENV := XDG_CONFIG_HOME=$(CURDIR)/build/cache/xdg/config XDG_DATA_HOME=$(CURDIR)/build/cache/xdg/data
+RERUN_OFF := build/cache/xdg/config/rerun/analytics.json
 
 NBVAL := --nbval --nbval-current-env --nbval-sanitize-with notebooks/nbval_sanitize.cfg
 
-.PHONY: all figures recordings test lab bench book notebooks clean print
+.PHONY: all figures recordings test lab bench book notebooks clean print view
 all: figures recordings
 
 $(STAMP): environment.txt pyproject.toml
@@ -41,18 +47,50 @@ print: figures
 recordings: $(STAMP)
 	$(BIN)/python -m article_kit recordings
 
-test: $(STAMP)
+test: $(STAMP) build/book/index.html chromium
 	$(BIN)/python -m pytest tests
 	$(BIN)/python -m pytest $(NBVAL) notebooks
 
-lab: $(STAMP)
-	$(BIN)/jupyter lab notebooks
+$(RERUN_OFF): $(STAMP)
+	@$(RERUN_ENV) $(BIN)/rerun analytics disable >/dev/null
+
+# JupyterLab on 127.0.0.1 without opening a browser (open the URL it prints); --allow-root when run as
+# root, as in a container.
+lab: $(STAMP) $(RERUN_OFF)
+	$(RERUN_ENV) $(BIN)/jupyter lab --ip 127.0.0.1 --no-browser $(if $(filter 0,$(shell id -u)),--allow-root) notebooks
+
+# A recording in the rerun web viewer on a machine without a desktop, offline:
+# `make view FILE=build/recordings/kalman_robot.rrd`, then open http://127.0.0.1:9090/.
+view: $(STAMP)
+	$(BIN)/python -m article_kit.recording $(FILE)
 
 bench: $(STAMP)
 	@set -e; for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b; done
 
+# The book: the executed notebooks (never re-run) as an offline static site, build/book/index.html
+# (Sphinx + myst-nb + sphinx-book-theme, book/conf.py; MathJax, the rerun web viewer and the recordings
+# copied from the installed packages and build/recordings/). `make test` rebuilds it when older.
+BOOK_SOURCES := $(wildcard notebooks/*.ipynb book/*.py book/_static/*) article_kit/book.py
+BOOK_PORT ?= 8000
+.PHONY: serve-book chromium
 book: $(STAMP)
-	$(BIN)/jupyter nbconvert --to html --output-dir build/book notebooks/*.ipynb
+	$(BIN)/python -m article_kit.book build
+
+build/book/index.html: $(STAMP) $(BOOK_SOURCES)
+	$(BIN)/python -m article_kit.book build
+	@touch $@
+
+# The book over http on 127.0.0.1 only (the recordings' web viewer needs http, .wasm as application/wasm):
+# open http://127.0.0.1:$(BOOK_PORT)/ (`make serve-book BOOK_PORT=8001` for another port).
+serve-book: build/book/index.html
+	$(BIN)/python -m article_kit.book serve --port $(BOOK_PORT)
+
+# Debian's Chromium for the book's browser test (tests/book): installed when missing if run as root
+# with apt-get; otherwise the test says in one line that it is skipped.
+chromium:
+	@command -v chromium >/dev/null || { if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	  apt-get update -q && apt-get install -y -q chromium; \
+	  else echo "chromium is missing and cannot be installed here: the browser test will be skipped"; fi; }
 
 # Re-execute every notebook in place (after changing code), so they are saved executed with outputs.
 notebooks: $(STAMP)

@@ -2,7 +2,7 @@
 
 :func:`figure` turns a matplotlib figure into one notebook output that every reader gets right:
 
-- ``text/html``: a ``<figure id="fig-3-2">`` holding the picture as a PNG data URI (rendered at twice the
+- ``text/html``: a ``<figure id="fig-3-2">`` holding the picture as a PNG data URI (rendered at 1.5 times the
   display resolution, so it stays sharp on a high-density screen) with its ``alt`` text, and a
   ``<figcaption>`` "Figure 3.2. ..."; JupyterLab, GitHub and the book show this.
 - a ``text/plain`` fallback ("Figure 3.2. ..."); the picture is stored once, in the HTML, to keep
@@ -29,7 +29,7 @@ from article_kit.errors import InputError
 #: reads as 11 px (print sizes stay the export's; only the screen rendering is scaled).
 SCREEN_PPI = 120
 #: The PNG is rendered at this many device pixels per CSS pixel.
-DENSITY = 2
+DENSITY = 1.5
 #: No figure is shown wider than this (CSS px), so a page-width figure still fits a notebook column.
 MAX_WIDTH = 900
 

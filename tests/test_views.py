@@ -34,9 +34,9 @@ def test_figure_output_is_numbered_captioned_with_alt_text_and_registry_name():
     assert meta["article_kit"] == {"figure": "kalman/x", "number": "3.2", "caption": "A rising line.",
                                    "alt": "a line rising from 0 to 1", "width": 396}
     assert "image/png" not in data  # the picture is stored once, in the HTML
-    # a 3.3 in column figure is shown 396 px wide, rendered at twice that many pixels
+    # a 3.3 in column figure is shown 396 px wide, rendered at 1.5 times that many pixels
     assert out.width == round(3.3 * display.SCREEN_PPI) == 396
-    assert _png_size(page.split("base64,")[1].split('"')[0]) == (792, 600)
+    assert _png_size(page.split("base64,")[1].split('"')[0]) == (594, 450)
 
 
 @pytest.mark.parametrize("number", ["3", "3.2.1", "a.1", ""])
