@@ -154,3 +154,117 @@ def strength_curve(
                            desc=f"{label} {n}")
             points.append(StrengthPoint(label, n, r.wins, r.draws, r.losses))
     return points
+
+
+# --- honest evidence: intervals, equal budgets, the draw-or-lose position ----------------------------
+def wilson(successes: float, n: int, z: float = 1.96) -> tuple[float, float]:
+    """Wilson score interval for a proportion (95 % for z = 1.96): better than p +- z sqrt(p(1-p)/n) at
+    small n and near 0 or 1, where the normal interval leaves [0, 1] or collapses to a point.
+
+    ``successes`` may be fractional (a draw counts half a win in a score).
+    """
+    if not (isinstance(n, int) and n > 0):
+        raise InputError("a proportion needs a positive whole number of trials", field="n", value=n)
+    if not 0 <= successes <= n:
+        raise InputError(f"successes must lie between 0 and n = {n}", field="successes", value=successes)
+    p = successes / n
+    denom = 1 + z * z / n
+    centre = (p + z * z / (2 * n)) / denom
+    half = z * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / denom
+    lo = 0.0 if successes == 0 else max(0.0, centre - half)
+    hi = 1.0 if successes == n else min(1.0, centre + half)
+    return float(min(lo, p)), float(max(hi, p))
+
+
+@dataclass(frozen=True)
+class BlockRate:
+    """How often one design finds the only move that does not lose, over ``searches`` seeded searches."""
+
+    label: str
+    playouts: int
+    found: int
+    searches: int
+
+    @property
+    def rate(self) -> float:
+        return self.found / self.searches
+
+    @property
+    def interval(self) -> tuple[float, float]:
+        return wilson(self.found, self.searches)
+
+
+def block_study(board: GameBoard, state: Hashable, answer: Play, designs: dict[str, Callable[[int, int], Any]],
+                budgets: Sequence[int], searches: int, first_seed: int = 0) -> list[BlockRate]:
+    """For each design ``designs[label](playouts, seed)`` (a fresh AI) and budget: in how many of
+    ``searches`` seeded searches from ``state`` does ``get_play()`` return ``answer``?"""
+    rows = []
+    for label, make in designs.items():
+        for n in budgets:
+            found = 0
+            for seed in range(first_seed, first_seed + searches):
+                ai = make(n, seed)
+                ai.update(state)
+                found += ai.get_play() == answer
+            rows.append(BlockRate(label, n, found, searches))
+    return rows
+
+
+#: Connect Four after 6, 1, 6, 2, 0, 3: O holds columns 1-3 of the bottom row, so X must play column 4.
+FORCED_BLOCK_PLAYS: tuple[int, ...] = (6, 1, 6, 2, 0, 3)
+FORCED_BLOCK_ANSWER = 4
+#: Tic-tac-toe, O to move with two empty cells: cell 6 draws, cell 8 lets X complete the left column.
+DRAW_OR_LOSE = "XOX\nXOO\n.X."
+
+
+def block_designs() -> dict[str, Callable[[int, int], Any]]:
+    """The three designs compared at equal budgets: the article's (ported), ours with the solver off
+    (only the listing fixes: draws count half, the move by visits, a tree), and ours with the solver."""
+    from article_kit.mcts.article_port import ArticleMonteCarlo
+    from article_kit.mcts.connect_four import ConnectFour
+
+    board = ConnectFour()
+    return {
+        "article's design": lambda n, s: ArticleMonteCarlo(board, time=None, playouts=n, seed=s),
+        "ours, solver off": lambda n, s: MonteCarlo(board, playouts=n, seed=s, solver=False),
+        "ours, solver on": lambda n, s: MonteCarlo(board, playouts=n, seed=s, solver=True),
+    }
+
+
+@dataclass(frozen=True)
+class DrawOrLose:
+    """The two designs on :data:`DRAW_OR_LOSE`: per design, the play chosen and ``{play: (wins, plays)}``."""
+
+    state: Hashable
+    article_play: Play
+    article_stats: dict[Play, tuple[float, int]]
+    ours_play: Play
+    ours_stats: dict[Play, tuple[float, int]]
+    values: dict[Play, int]  # minimax value of each play for O: 0 draw, -1 loss
+
+
+def draw_or_lose(playouts: int = 200, seed: int = 0) -> DrawOrLose:
+    """Where counting a draw as a loss picks the losing move: with two cells left, one drawing and one
+    losing, every playout of either is a 'loss' for O under the article's rule (a draw credits nobody),
+    both moves score 0 %, and the article's ``max((win rate, play))`` breaks the tie by the larger play,
+    cell 8, which loses. Counting a draw as half a win, ours (solver off) prefers the draw, cell 6."""
+    from article_kit.mcts.article_port import ArticleMonteCarlo
+    from article_kit.mcts.players import negamax_value
+    from article_kit.mcts.tictactoe import TicTacToe
+
+    board = TicTacToe()
+    state = board.from_text(DRAW_OR_LOSE)
+    article = ArticleMonteCarlo(board, time=None, playouts=playouts, seed=seed)
+    article.update(state)
+    a_play = article.get_play()
+    ours = MonteCarlo(board, playouts=playouts, seed=seed, solver=False)
+    ours.update(state)
+    o_play = ours.get_play()
+    me = board.current_player(state)
+    values = {}
+    for p in board.legal_plays([state]):
+        child = board.next_state(state, p)
+        v = negamax_value(board, child)
+        values[p] = v if board.current_player(child) == me else -v
+    return DrawOrLose(state, a_play, {p: (w, n) for _, w, n, p in article.move_stats}, o_play,
+                      {m.play: (m.wins, m.plays) for m in ours.last_search.moves}, values)

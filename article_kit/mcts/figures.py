@@ -11,9 +11,12 @@ from collections.abc import Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 from matplotlib.patches import FancyArrowPatch
+from matplotlib.ticker import FuncFormatter
 
 from article_kit import style
+from article_kit.errors import InputError
 from article_kit.export import register_figure
 from article_kit.mcts import bandit
 from article_kit.mcts.article_port import ArticleMonteCarlo
@@ -23,17 +26,29 @@ from article_kit.mcts.experiments import (
     NodeRecord,
     PhaseSnapshot,
     RootHistory,
+    FORCED_BLOCK_ANSWER,
+    FORCED_BLOCK_PLAYS,
+    BlockRate,
     StrengthPoint,
+    block_designs,
+    block_study,
     phase_snapshot,
     root_history,
     strength_curve,
+    wilson,
 )
-from article_kit.mcts.players import ConnectFourHeuristic, PerfectPlayer, mcts
+from article_kit.mcts.players import ConnectFourHeuristic, PerfectPlayer, flat, mcts
 from article_kit.mcts.tictactoe import TicTacToe
 
 BANDIT_ARMS = (0.9, 0.7, 0.5, 0.3)
 PHASE_POSITION = "X.O\n.X.\n..O"  # X to move, five empty cells
 PLAYER_COLORS = {0: style.COLORS["grey"], 1: style.COLORS["blue"], 2: style.COLORS["orange"]}
+#: Circle outlines by mover: X solid, O dashed (so the two stay apart in greyscale).
+#: A marker per Connect Four column (with the line style), so seven curves stay apart in greyscale.
+COLUMN_MARKERS = ("o", "s", "^", "v", "D", "P", "X")
+#: Seven distinct palette colours (no yellow, which vanishes on white and in greyscale).
+COLUMN_COLORS = tuple(style.COLORS[c] for c in ("blue", "orange", "green", "red", "purple", "sky", "black"))
+PLAYER_LINES = {0: "-", 1: "-", 2: (0, (2.5, 1.5))}
 
 
 # --- UCB1 on the bandit ------------------------------------------------------------------------------
@@ -63,6 +78,7 @@ def plot_bandit_regret(results: Sequence[bandit.BanditRuns] | None = None, size:
     lin.set_ylim(0, 1.1 * max(r.mean_regret[-1] for r in results[:2]))
     lin.set_title("a. regret on linear axes", loc="left")
     log.set_xscale("log")
+    log.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:,.0f}"))
     log.set_xlim(10, n[-1])
     log.set_ylim(0, 1.6 * results[0].mean_regret[-1])
     log.set_title("b. log n axis: ln n is a straight line", loc="left")
@@ -122,10 +138,10 @@ def _draw_tree(ax, snap: PhaseSnapshot, phase: int) -> None:
         text = f"{r.wins:g}/{r.plays}" if r.key else f"{r.plays}"
         ax.text(x, y, text, ha="center", va="center", fontsize=6.5 if bold else 6,
                 weight="bold" if bold else "normal", zorder=3,
-                bbox=dict(boxstyle="circle,pad=0.25", facecolor="white",
-                          edgecolor=PLAYER_COLORS[r.mover], linewidth=1.6 if bold else 0.7))
+                bbox=dict(boxstyle="circle,pad=0.25", facecolor="white", linestyle=PLAYER_LINES[r.mover],
+                          edgecolor=PLAYER_COLORS[r.mover], linewidth=1.6 if bold else 0.8))
         if len(r.key) == 1:
-            ax.text(x, y + 0.38, f"cell {r.key[0]}", ha="center", va="bottom", fontsize=5.5,
+            ax.text(x, y + 0.38, f"cell {r.key[0]}", ha="center", va="bottom", fontsize=6,
                     color=style.COLORS["grey"])
     if phase == 3:
         x, y = pos[snap.expanded]
@@ -151,8 +167,9 @@ def plot_four_phases(snap: PhaseSnapshot | None = None, size: str = "two_column_
         _draw_tree(ax, snap, phase)
         ax.set_title(title, loc="left")
     fig.legend(handles=[
-        axes.flat[0].scatter([], [], s=30, facecolor="white", edgecolor=PLAYER_COLORS[1], label="X moved here"),
-        axes.flat[0].scatter([], [], s=30, facecolor="white", edgecolor=PLAYER_COLORS[2], label="O moved here"),
+        Line2D([], [], ls="", marker="o", ms=7, mfc="white", mec=PLAYER_COLORS[1], label="X moved here (solid ring)"),
+        Line2D([], [], ls="", marker="o", ms=7, mfc="white", mec=PLAYER_COLORS[2], mew=1.2,
+               label="O moved here (dashed ring)"),
     ], loc="outside lower center", ncols=2)
     return fig
 
@@ -177,8 +194,9 @@ def plot_root_moves(history: RootHistory | None = None, size: str = "two_column"
     history = history if history is not None else connect_four_history()
     fig, (vis, rate) = style.figure(size, ncols=2, sharex=True)
     for j, play in enumerate(history.plays):
-        kw = dict(label=f"column {play}", color=style.PALETTE[j % len(style.PALETTE)],
-                  linestyle=style.LINESTYLES[j % len(style.LINESTYLES)])
+        kw = dict(label=f"column {play}", color=COLUMN_COLORS[j % 7],
+                  linestyle=style.LINESTYLES[j % len(style.LINESTYLES)], marker=COLUMN_MARKERS[j % 7],
+                  markersize=3, markerfacecolor="white", markevery=(j * 3 % 10, 10), linewidth=0.9)
         vis.plot(history.playouts, history.visits[:, j], **kw)
         rate.plot(history.playouts, history.win_rate[:, j], **kw)
     vis.set_ylabel("visits (plays)")
@@ -204,37 +222,78 @@ def _article_player(n: int):
     return lambda board, seed: ArticleMonteCarlo(board, time=None, playouts=n, seed=seed)
 
 
-def strength_data(ttt_budgets: Sequence[int] = (5, 10, 30, 100, 300, 1000), c4_budgets: Sequence[int] = (10, 30, 100, 300),
-                  ttt_games: int = 60, c4_games: int = 16, port_max: int = 100,
-                  seed: int = 7) -> dict[str, list[StrengthPoint]]:
-    """Ours and the article's design against a perfect tic-tac-toe player and a Connect Four heuristic
-    (the article's design is run up to ``port_max`` playouts only: it is several times slower)."""
-    ours = {"ours (UCT + solver)": lambda n: mcts(playouts=n)}
-    port = {"article's design": _article_player}
-    data = {}
+#: The designs of the strength study, by label: playouts -> player factory. Marker and line style per
+#: design (the same in every figure), so the curves stay apart in greyscale.
+DESIGNS: dict[str, object] = {
+    "UCT + solver (ours)": lambda n: mcts(playouts=n),
+    "UCT, solver off (ours)": lambda n: mcts(playouts=n, solver=False),
+    "flat Monte Carlo": flat,
+    "article's design": _article_player,
+}
+DESIGN_STYLE: dict[str, dict] = {
+    "UCT + solver (ours)": dict(color=style.COLORS["blue"], linestyle="-", marker="o"),
+    "UCT, solver off (ours)": dict(color=style.COLORS["sky"], linestyle="--", marker="s"),
+    "flat Monte Carlo": dict(color=style.COLORS["green"], linestyle="-.", marker="^"),
+    "article's design": dict(color=style.COLORS["red"], linestyle=":", marker="D"),
+}
+TTT_BUDGETS = (10, 30, 100, 300, 1000)
+C4_BUDGETS = (10, 30, 100, 300)
+
+
+def strength_data(ttt_budgets: Sequence[int] = TTT_BUDGETS, c4_budgets: Sequence[int] = C4_BUDGETS,
+                  ttt_games: int = 200, c4_games: int = 100, port_max: dict[str, int] | None = None,
+                  designs: Sequence[str] = tuple(DESIGNS), seed: int = 7) -> dict[str, list[StrengthPoint]]:
+    """Each design of :data:`DESIGNS` against a perfect tic-tac-toe player and a Connect Four heuristic,
+    colours alternating, the same seeds at every point. The article's design is slow (it computes every
+    child position at every ply), so it runs only up to ``port_max[game]`` playouts (default 300 at
+    tic-tac-toe, 100 at Connect Four)."""
+    port_max = {"tictactoe": 300, "connect_four": 100} if port_max is None else port_max
+    data: dict[str, list[StrengthPoint]] = {}
     for key, board, opponent, budgets, games in (
         ("tictactoe", TicTacToe(), PerfectPlayer, ttt_budgets, ttt_games),
         ("connect_four", ConnectFour(), ConnectFourHeuristic, c4_budgets, c4_games),
     ):
-        data[key] = (strength_curve(board, ours, opponent, budgets, games, seed)
-                     + strength_curve(board, port, opponent, [n for n in budgets if n <= port_max], games, seed))
+        data[key] = []
+        for label in designs:
+            use = [n for n in budgets if label != "article's design" or n <= port_max[key]]
+            data[key] += strength_curve(board, {label: DESIGNS[label]}, opponent, use, games, seed)
     return data
+
+
+def strength_rows(data: dict[str, list[StrengthPoint]]) -> list[tuple]:
+    """One row per point: game, design, playouts, won, drawn, lost, the plotted share and its 95 %
+    Wilson interval (tic-tac-toe: the share of games lost; Connect Four: the score)."""
+    rows = []
+    for key, points in data.items():
+        for p in points:
+            value = p.losses if key == "tictactoe" else p.wins + 0.5 * p.draws
+            lo, hi = wilson(value, p.games)
+            rows.append((key, p.label, p.playouts, p.wins, p.draws, p.losses, value / p.games, lo, hi))
+    return rows
 
 
 def plot_strength(data: dict[str, list[StrengthPoint]] | None = None, size: str = "two_column") -> Figure:
     """Left: share of tic-tac-toe games lost to perfect play; right: Connect Four score against the
-    heuristic player; both against playouts per move, with the article's design for comparison."""
+    heuristic player; both against playouts per move, each point with its 95 % Wilson interval (the
+    designs are nudged apart along the budget axis so the intervals do not hide each other)."""
     data = data if data is not None else strength_data()
     fig, (ttt, c4) = style.figure(size, ncols=2)
     for ax, key in ((ttt, "tictactoe"), (c4, "connect_four")):
         points = data[key]
-        for i, label in enumerate(dict.fromkeys(p.label for p in points)):
+        labels = list(dict.fromkeys(p.label for p in points))
+        for i, label in enumerate(labels):
             mine = [p for p in points if p.label == label]
-            n = [p.playouts for p in mine]
-            y = [p.losses / p.games for p in mine] if key == "tictactoe" else [p.score for p in mine]
-            ax.plot(n, y, marker="o", markersize=3, label=label, color=style.PALETTE[i],
-                    linestyle=style.LINESTYLES[i])
+            nudge = 1.09 ** (i - (len(labels) - 1) / 2)
+            n = np.array([p.playouts for p in mine], dtype=float) * nudge
+            k = np.array([p.losses if key == "tictactoe" else p.wins + 0.5 * p.draws for p in mine])
+            games = np.array([p.games for p in mine])
+            y = k / games
+            lo, hi = np.array([wilson(float(a), int(b)) for a, b in zip(k, games)]).T
+            look = DESIGN_STYLE.get(label, dict(color=style.PALETTE[i], linestyle=style.LINESTYLES[i], marker="o"))
+            ax.errorbar(n, y, yerr=[y - lo, hi - y], label=label, markersize=3.2, linewidth=1.0,
+                        elinewidth=0.7, capsize=1.5, capthick=0.7, markerfacecolor="white", **look)
         ax.set_xscale("log")
+        ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:,.0f}"))
         ax.set_xlabel("playouts per move")
         ax.grid(True)
         ax.set_ylim(-0.03, 1.03)
@@ -244,13 +303,71 @@ def plot_strength(data: dict[str, list[StrengthPoint]] | None = None, size: str 
     c4.set_ylabel(f"score ({data['connect_four'][0].games} games per point)")
     c4.set_title("b. Connect Four against a heuristic", loc="left")
     c4.axhline(0.5, color=style.COLORS["grey"], linewidth=0.6)
-    ttt.legend(loc="upper right")
+    c4.legend(loc="lower right")
     return fig
 
 
 @register_figure("mcts", "strength", size="two_column",
-                 caption="Playing strength against the playout budget, colours alternating, seeded games: "
-                         "our search against the article's design (ported), against a perfect tic-tac-toe "
+                 caption="Playing strength against the playout budget, colours alternating, seeded games, "
+                         "each point with its 95 % Wilson interval: UCT with and without the solver, flat "
+                         "Monte Carlo and the article's design (ported), against a perfect tic-tac-toe "
                          "player (a loss is a mistake) and a simple Connect Four heuristic.")
 def figure_strength() -> Figure:
     return plot_strength()
+
+
+# --- the forced block at equal budgets ---------------------------------------------------------------
+BLOCK_BUDGETS = (7, 25, 50, 100, 200)
+BLOCK_STYLE = {
+    "article's design": DESIGN_STYLE["article's design"],
+    "ours, solver off": DESIGN_STYLE["UCT, solver off (ours)"],
+    "ours, solver on": DESIGN_STYLE["UCT + solver (ours)"],
+}
+
+
+def block_data(budgets: Sequence[int] = BLOCK_BUDGETS, searches: int = 100) -> list[BlockRate]:
+    """How often each design blocks the forced Connect Four threat, per budget, over seeded searches."""
+    board = ConnectFour()
+    return block_study(board, board.from_plays(FORCED_BLOCK_PLAYS), FORCED_BLOCK_ANSWER, block_designs(),
+                       budgets, searches)
+
+
+def plot_block(rows: Sequence[BlockRate] | None = None, size: str = "column") -> Figure:
+    """Share of searches that find the only non-losing move, against the budget, with Wilson intervals."""
+    rows = list(rows) if rows is not None else block_data()
+    fig, ax = style.figure(size)
+    labels = list(dict.fromkeys(r.label for r in rows))
+    for i, label in enumerate(labels):
+        mine = [r for r in rows if r.label == label]
+        nudge = 1.07 ** (i - (len(labels) - 1) / 2)
+        n = np.array([r.playouts for r in mine], dtype=float) * nudge
+        y = np.array([r.rate for r in mine])
+        lo, hi = np.array([r.interval for r in mine]).T
+        ax.errorbar(n, y, yerr=[y - lo, hi - y], label=label, markersize=3.2, linewidth=1.0, elinewidth=0.7,
+                    capsize=1.5, markerfacecolor="white", **BLOCK_STYLE.get(label, {}))
+    ax.set_xscale("log")
+    ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:,.0f}"))
+    ax.set_xlabel("playouts per search")
+    ax.set_ylabel(f"share of {rows[0].searches} searches that block")
+    ax.set_ylim(-0.03, 1.05)
+    ax.grid(True)
+    ax.legend(loc="lower right")
+    return fig
+
+
+@register_figure("mcts", "forced_block", size="column",
+                 caption="The forced block in Connect Four (X must play column 4) at equal budgets, 100 "
+                         "seeded searches a point with 95 % Wilson intervals: with the solver off our "
+                         "search blocks no more often than the article's design; the solver always blocks.")
+def figure_forced_block() -> Figure:
+    return plot_block()
+
+
+def caption(name: str) -> str:
+    """The registered caption of figure ``name`` (so the notebook and the print edition agree)."""
+    from article_kit import export
+
+    for entry in export.figures("mcts"):
+        if entry.name == name:
+            return entry.caption
+    raise InputError("no such registered MCTS figure", field="name", value=name)

@@ -17,7 +17,7 @@ import numpy as np
 from tqdm.auto import tqdm
 
 from article_kit.errors import InputError
-from article_kit.mcts.board import TIE, GameBoard, no_legal_plays_error
+from article_kit.mcts.board import TIE, GameBoard, generic_rollout, no_legal_plays_error
 from article_kit.mcts.connect_four import BOARD, BOTTOM, H1, WIDTH, ConnectFour, winning_cells
 from article_kit.mcts.search import MonteCarlo
 
@@ -135,6 +135,49 @@ class ConnectFourHeuristic(_HistoryPlayer):
         unsafe = set(col(((winning_cells(theirs, mask) >> 1) & playable)))
         options = [c for c in legal if c not in unsafe] or legal
         return self.rng.choices(options, weights=[self.WEIGHTS[c] for c in options])[0]
+
+
+class FlatMonteCarlo(_HistoryPlayer):
+    """Flat Monte Carlo, the article's "standard Monte Carlo process" before UCT: the playouts are dealt
+    to the legal plays in turn (round robin, so each gets the same share), each is finished at random,
+    and the play with the best mean result (a draw counting half) is chosen. No tree, no UCB1.
+
+    Args:
+        board: a board with the article's interface.
+        playouts: random games per move, at least one per legal play.
+        seed: seed of the random playouts.
+        max_moves: plies per playout before it is cut off (a cut-off counts as a draw).
+    """
+
+    def __init__(self, board: GameBoard, playouts: int = 100, seed: int | None = None, max_moves: int = 100) -> None:
+        if not (isinstance(playouts, int) and playouts > 0):
+            raise InputError("playouts must be a positive integer", field="playouts", value=playouts)
+        super().__init__(board, seed)
+        self.playouts = playouts
+        self.max_moves = max_moves
+        self.stats: dict[Play, tuple[float, int]] = {}  # play -> (wins, plays) of the last search
+
+    def get_play(self) -> Play:
+        legal = self._legal()
+        state = self.states[-1]
+        me = self.board.current_player(state)
+        rollout = getattr(self.board, "rollout", None)
+        wins = dict.fromkeys(legal, 0.0)
+        plays = dict.fromkeys(legal, 0)
+        for k in range(max(self.playouts, len(legal))):
+            play = legal[k % len(legal)]
+            history = [*self.states, self.board.next_state(state, play)]
+            outcome = (rollout(history, self.rng, self.max_moves) if rollout is not None
+                       else generic_rollout(self.board, history, self.rng, self.max_moves))
+            wins[play] += 1.0 if outcome == me else (0.5 if outcome in (0, TIE) else 0.0)
+            plays[play] += 1
+        self.stats = {p: (wins[p], plays[p]) for p in legal}
+        return max(legal, key=lambda p: wins[p] / plays[p])
+
+
+def flat(playouts: int) -> PlayerFactory:
+    """A factory for :class:`FlatMonteCarlo` players with ``playouts`` random games per move."""
+    return functools.partial(FlatMonteCarlo, playouts=playouts)
 
 
 def mcts(**options: Any) -> PlayerFactory:

@@ -5,7 +5,9 @@ checker works with intervals: it computes every value the quantity can take for 
 ranges, and compares that interval with the claim's bound:
 
 - ``holds``: every date the data allow satisfies the claim;
-- ``possible``: some allowed dates do and some do not, so the data can neither confirm nor refute it;
+- ``undecidable``: some allowed dates satisfy it and some do not, so the data can neither confirm nor
+  refute it (a claim such as "the following week", where both events are only known to a two-month
+  window, is not a result at all: the data allow -61 to 61 days);
 - ``fails``: no allowed date satisfies it.
 
 Three kinds of claim are checked:
@@ -31,7 +33,7 @@ from article_kit.timeline.events import Event, by_key
 #: Days per unit for gap claims (Gregorian mean month and year).
 UNITS: dict[str, float] = {"days": 1.0, "weeks": 7.0, "months": 365.2425 / 12, "years": 365.2425}
 KINDS = ("gap", "age", "within")
-VERDICTS = ("holds", "possible", "fails")
+VERDICTS = ("holds", "undecidable", "fails")
 
 
 @dataclass(frozen=True)
@@ -105,13 +107,18 @@ class ClaimResult:
         """True when the data confirm the claim for every date they allow."""
         return self.verdict == "holds"
 
+    @property
+    def decided(self) -> bool:
+        """False when the data cannot settle the claim (verdict ``undecidable``)."""
+        return self.verdict != "undecidable"
+
 
 def _verdict(low: float, high: float, want_low: float, want_high: float) -> str:
     if want_low <= low and high <= want_high:
         return "holds"
     if high < want_low or low > want_high:
         return "fails"
-    return "possible"
+    return "undecidable"
 
 
 def _number(x: float) -> str:

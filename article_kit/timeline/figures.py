@@ -39,8 +39,9 @@ LANE_COLORS: dict[str, str] = {
 }
 #: The zoom window of the issue: August 1991 to August 1993.
 ZOOM = (date(1991, 8, 1), date(1993, 8, 31))
-#: The lanes of the column-width zoom (GNU/FSF has no event in the window).
-ZOOM_COLUMN_LANES: tuple[str, ...] = ("Murdock", "Linux", "MINIX", "distributions")
+#: The lanes of the column-width zoom: the two threads that meet in February 1993 (with every lane the
+#: labels of the window need 6 pt type below the print minimum at column width).
+ZOOM_COLUMN_LANES: tuple[str, ...] = ("Murdock", "Linux")
 
 _TEXT = TextToPath()
 _LEFT_IN, _RIGHT_IN, _TOP_IN, _BOTTOM_IN = 0.62, 0.08, 0.22, 0.30
@@ -147,7 +148,7 @@ def _pack(events: Sequence[Event], lanes: Sequence[str], lo: float, hi: float, w
 
 def plot_timeline(events: Sequence[Event] | None = None, size: str = "page", start: date | None = None,
                   end: date | None = None, lanes: Sequence[str] = LANES, font: float = 7.0,
-                  min_font: float = 5.0) -> Figure:
+                  min_font: float = 6.0) -> Figure:
     """The multi-lane timeline of the events (default: the shipped dataset) between ``start`` and ``end``.
 
     Events that overlap the window are drawn, clipped to it; the rest are left out. The font is the
@@ -233,15 +234,32 @@ def _panel(result: ClaimResult) -> str:
     return "age" if result.claim.kind == "age" else result.claim.unit
 
 
+#: How each verdict is drawn: fill colour, hatch and whether the bar is filled (greyscale-safe: a decided
+#: claim is a filled bar, plain or cross-hatched; an undecidable one only a hatched outline).
+VERDICT_LOOK: dict[str, dict] = {
+    "holds": dict(facecolor=style.COLORS["green"], hatch="", fill=True),
+    "fails": dict(facecolor=style.COLORS["red"], hatch="xxxx", fill=True),
+    "undecidable": dict(facecolor="white", hatch="////", fill=False),
+}
+
+
+def _no_result(r: ClaimResult) -> bool:
+    """An undecidable claim whose allowed range covers the whole range of the article's words."""
+    return r.verdict == "undecidable" and r.low <= r.claim.low and r.claim.high <= r.high
+
+
 def plot_claims(results: Sequence[ClaimResult] | None = None, size: str = "two_column") -> Figure:
-    """The claim check as intervals: for each gap or age claim, the range the data allow (bar) against
-    the range the article's words allow (bracket); colour gives the verdict.
+    """The claim check as intervals: for each gap or age claim, the range the data allow against the range
+    the article's words allow (bracket). A decided claim is a filled bar (plain: holds; cross-hatched:
+    fails); a claim the data cannot settle is drawn as a hatched outline only, labelled "undecidable",
+    because its range is not a result but the width of what is unknown; where the data allow all the
+    words allow and more ("the following week": -61 to 61 days) there is no bar at all, only a dotted
+    line over the allowed range and the words "no result".
 
     One panel per unit (days, months, years, age); an age is a whole number, so its bar and bracket
-    cover the year of age from -0.4 to +0.4 around it.
+    cover the year of age from -0.4 to +0.4 around it. Every row carries its verdict in words.
     """
     results = [r for r in (check_claims(load()) if results is None else results) if r.claim.kind != "within"]
-    colors = {"holds": style.COLORS["green"], "possible": style.COLORS["orange"], "fails": style.COLORS["red"]}
     panels = [u for u in ("days", "weeks", "months", "years", "age") if any(_panel(r) == u for r in results)]
     rows = {u: [r for r in results if _panel(r) == u] for u in panels}
     fig, axes = style.figure(size, nrows=len(panels), ncols=1, squeeze=False,
@@ -250,13 +268,22 @@ def plot_claims(results: Sequence[ClaimResult] | None = None, size: str = "two_c
         widen = 0.4 if unit == "age" else 0.0
         for i, r in enumerate(rows[unit]):
             lo, hi = r.low - widen, r.high + widen
-            ax.barh(-i, max(hi - lo, 1e-9), left=lo, height=0.5, color=colors[r.verdict], alpha=0.85,
-                    gid=r.claim.key)
+            look = VERDICT_LOOK[r.verdict]
+            edge = style.COLORS["orange"] if r.verdict == "undecidable" else "black"
             want_lo, want_hi = r.claim.low - widen, r.claim.high + widen
+            if _no_result(r):  # the data allow everything the words allow, and more
+                ax.plot([lo, hi], [-i, -i], ls=(0, (1, 1.5)), color=edge, lw=0.9, gid=r.claim.key)
+            else:
+                ax.barh(-i, max(hi - lo, 1e-9), left=lo, height=0.5, color=look["facecolor"], hatch=look["hatch"],
+                        edgecolor=edge, linewidth=0.6, fill=look["fill"], alpha=1.0, gid=r.claim.key)
             ax.plot([want_lo, want_lo, want_hi, want_hi], [-i + 0.3, -i + 0.42, -i + 0.42, -i + 0.3],
                     ls="-", color="black", lw=0.8)
-        ax.set_yticks([-i for i in range(len(rows[unit]))], [r.claim.key.replace("_", " ") for r in rows[unit]],
-                      fontsize=6.5)
+        labels = [f"{r.claim.key.replace('_', ' ')}: {'no result' if _no_result(r) else r.verdict}"
+                  for r in rows[unit]]
+        ax.set_yticks([-i for i in range(len(rows[unit]))], labels, fontsize=6.5)
+        for tick, r in zip(ax.get_yticklabels(), rows[unit]):
+            if r.verdict == "undecidable":
+                tick.set_fontstyle("italic")
         ax.set_ylim(-len(rows[unit]) + 0.4, 0.8)
         ax.set_xlabel("age (years)" if unit == "age" else unit, fontsize=7, labelpad=1)
         if unit == "age":
@@ -264,9 +291,14 @@ def plot_claims(results: Sequence[ClaimResult] | None = None, size: str = "two_c
             ages = [v for r in rows[unit] for v in (r.low, r.high, r.claim.low, r.claim.high)]
             ax.set_xlim(min(ages) - 0.6, max(ages) + 0.6)
         ax.grid(axis="x")
-    handles = [Patch(color=c, label=v) for v, c in colors.items()]
+    handles = [Patch(facecolor=look["facecolor"] if look["fill"] else "white", hatch=look["hatch"],
+                     edgecolor=style.COLORS["orange"] if v == "undecidable" else "black", lw=0.6,
+                     label=v if v != "undecidable" else "undecidable: what the data leave open")
+               for v, look in VERDICT_LOOK.items()]
+    handles.append(Line2D([], [], color=style.COLORS["orange"], lw=0.9, ls=(0, (1, 1.5)),
+                          label="no result: the data allow all the words allow, and more"))
     handles.append(Line2D([], [], color="black", lw=0.8, label="what the article's words allow"))
-    fig.legend(handles=handles, loc="outside upper center", ncols=4, fontsize=6.5)
+    fig.legend(handles=handles, loc="outside upper center", ncols=3, fontsize=6.5)
     return fig
 
 
@@ -302,17 +334,28 @@ def figure_zoom_two_column() -> Figure:
 
 
 @register_figure("timeline", "zoom_column", size="column_tall",
-                 caption="The zoom on August 1991 to August 1993 at column width (the GNU/FSF lane has no "
-                         "event in the window and is left out).")
+                 caption="The zoom on August 1991 to August 1993 at column width, Murdock's lane and "
+                         "Linux's: the two threads that meet when he installs it in February 1993.")
 def figure_zoom_column() -> Figure:
-    """The zoom at column width, without the GNU/FSF lane (empty in the window)."""
+    """The zoom at column width, Murdock and Linux only (all lanes need type below 6 pt here)."""
     return plot_zoom("column_tall", ZOOM_COLUMN_LANES)
 
 
 @register_figure("timeline", "claims", size="two_column",
-                 caption="The article's relative claims: the range the dated events allow (bars, coloured "
-                         "by verdict) against the range the article's wording allows (black brackets).")
+                 caption="The article's relative claims: the range the dated events allow against the range "
+                         "the article's wording allows (black brackets). Filled bars are decided (plain: "
+                         "holds, cross-hatched: fails); hatched outlines are claims the data cannot settle.")
 def figure_claims() -> Figure:
     """The claim check of :func:`~article_kit.timeline.claims.check_claims` as a figure."""
     return plot_claims(size="two_column")
 
+
+
+def caption(name: str) -> str:
+    """The registered caption of figure ``name`` (so the notebook and the print edition agree)."""
+    from article_kit import export
+
+    for entry in export.figures("timeline"):
+        if entry.name == name:
+            return entry.caption
+    raise InputError("no such registered timeline figure", field="name", value=name)

@@ -98,3 +98,22 @@ def test_figures_draw_at_their_sizes(snap, history):
     points = {"tictactoe": [StrengthPoint("a", n, 0, 5, 5) for n in (1, 10)],
               "connect_four": [StrengthPoint("a", n, 5, 0, 5) for n in (1, 10)]}
     _size_ok(figures.plot_strength(points), "two_column")
+
+
+def test_forced_block_and_strength_figures_draw_intervals():
+    from article_kit.mcts.experiments import BlockRate, wilson
+
+    rows = [BlockRate(label, n, k, 100) for label, k in (("article's design", 27), ("ours, solver on", 100))
+            for n in (7, 50)]
+    fig = figures.plot_block(rows)
+    _size_ok(fig, "column")
+    # one error-bar container per design, its caps at the Wilson bounds
+    assert len(fig.axes[0].containers) == 2
+    points = {"tictactoe": [StrengthPoint("UCT + solver (ours)", n, 0, 190, 10) for n in (10, 100)],
+              "connect_four": [StrengthPoint("flat Monte Carlo", n, 50, 0, 50) for n in (10, 100)]}
+    fig = figures.plot_strength(points)
+    bars = fig.axes[0].containers[0].lines[2]
+    segments = bars[0].get_segments()
+    lo, hi = segments[0][:, 1]
+    assert (lo, hi) == pytest.approx(wilson(10, 200))
+    assert figures.caption("strength").startswith("Playing strength")

@@ -54,7 +54,7 @@ def test_following_week_is_not_decided_by_the_data(results) -> None:
     # request and account share the window Dec 1992 - Jan 1993 (62 days): the gap can be -61..61 days
     r = results["following_week"]
     assert (r.low, r.high) == (-61, 61)
-    assert r.verdict == "possible"
+    assert r.verdict == "undecidable"
 
 
 def test_dated_claims(results) -> None:
@@ -69,7 +69,7 @@ def test_dated_claims(results) -> None:
 
 def test_every_article_claim_is_checked(results) -> None:
     assert list(results) == [c.key for c in ARTICLE_CLAIMS]
-    assert {r.verdict for r in results.values()} == {"holds", "possible", "fails"}
+    assert {r.verdict for r in results.values()} == {"holds", "undecidable", "fails"}
 
 
 def test_verdicts_by_hand() -> None:
@@ -80,7 +80,7 @@ def test_verdicts_by_hand() -> None:
     assert check_claim(Claim("w", "two weeks", "gap", "a", "b", 14, 20, "days"), events).verdict == "fails"
     # a to c: 0..30 days, the claim wants 1..2 weeks: some allowed dates do, some don't
     r = check_claim(Claim("w", "1-2 weeks", "gap", "a", "c", 1, 2, "weeks"), events)
-    assert (r.low, r.high, r.verdict) == (0, 30 / 7, "possible")
+    assert (r.low, r.high, r.verdict) == (0, 30 / 7, "undecidable")
     within = check_claim(Claim("i", "in January", "within", "c", period="2000-01"), events)
     assert within.verdict == "holds" and within.found == "Jan 2000"
     assert check_claim(Claim("i", "in winter", "within", "c", period="1999-winter"), events).verdict == "holds"
@@ -124,7 +124,7 @@ def test_claims_table(results) -> None:
     assert set(lines[1]) <= {"-", " "}
     row = next(line for line in lines if line.startswith("Linux was created"))
     assert "15 to 21 months" in row and "17.3 to 18.2 months" in row and row.endswith("holds")
-    assert sum(line.rstrip().endswith(("holds", "possible", "fails")) for line in lines) == len(results)
+    assert sum(line.rstrip().endswith(("holds", "undecidable", "fails")) for line in lines) == len(results)
 
 
 def test_ten_years_or_so_by_hand(results) -> None:

@@ -114,7 +114,7 @@ def test_labels_stay_on_the_figure_and_do_not_overlap(drawn) -> None:
 def test_labels_are_readable_and_uniform(drawn) -> None:
     name, _, _, fig = drawn
     sizes = {t.get_fontsize() for t in labels(fig).values()}
-    assert len(sizes) == 1 and min(sizes) >= 5.0, sizes
+    assert len(sizes) == 1 and min(sizes) >= 6.0, sizes  # the print minimum (issue 12's preflight)
     if name in ("page", "zoom_two_column"):   # room enough for the default 7 pt
         assert sizes == {7.0}
 
@@ -155,7 +155,7 @@ def test_points_for_days_bars_for_ranges() -> None:
 
 def test_too_many_labels_for_the_size_is_an_error() -> None:
     # the whole dataset needs 62 rows; a column-tall figure holds about 40 at the smallest font
-    with pytest.raises(InputError, match=r"57 labelled events do not fit a 'column_tall' figure at 5 pt"):
+    with pytest.raises(InputError, match=r"57 labelled events do not fit a 'column_tall' figure at 6 pt"):
         plot_timeline(EVENTS, size="column_tall")
     with pytest.raises(InputError, match="do not fit a 'column' figure"):
         plot_timeline(EVENTS, size="column", min_font=6.5)
@@ -178,10 +178,20 @@ def test_zoom_leaves_out_events_outside_the_window() -> None:
     assert "linux_1_0" not in shown and "gnu_announced" not in shown and "debian_0_01" not in shown
 
 
-def test_claims_figure_has_one_bar_per_interval_claim() -> None:
+def test_claims_figure_draws_a_bar_only_where_the_data_say_something() -> None:
     fig = plot_claims(size="two_column")
-    bars = [p for ax in fig.axes for p in ax.patches if p.get_gid()]
-    assert sorted(p.get_gid() for p in bars) == sorted(c.key for c in ARTICLE_CLAIMS if c.kind != "within")
+    bars = {p.get_gid(): p for ax in fig.axes for p in ax.patches if p.get_gid()}
+    lines = {ln.get_gid() for ax in fig.axes for ln in ax.lines if ln.get_gid()}
+    interval_claims = {c.key for c in ARTICLE_CLAIMS if c.kind != "within"}
+    # "the following week" (-61 to 61 days against 7 to 13) and "another month" (0 to 2.9 months against
+    # 0.5 to 1.5) are no result: a dotted line, not a bar
+    assert lines == {"following_week", "month_before_pc"}
+    assert set(bars) == interval_claims - lines
+    # undecidable claims that narrow things down are hatched outlines; decided ones are filled
+    assert not bars["half_dozen"].get_fill() and bars["half_dozen"].get_hatch() == "////"
+    assert bars["ten_years"].get_fill() and bars["created_april"].get_hatch() == "xxxx"
+    ticks = [t.get_text() for ax in fig.axes for t in ax.get_yticklabels()]
+    assert "following week: no result" in ticks and "half dozen: undecidable" in ticks
 
 
 def test_registered_figures() -> None:

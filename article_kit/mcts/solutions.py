@@ -1,0 +1,94 @@
+"""Worked solutions of the MCTS notebook's exercises (kept out of the reader's sight until wanted).
+
+1. :class:`Nim` - a ``Board`` for Nim written against the article's five methods only, and
+   :func:`nim_check`, which lets UCT with the solver prove positions and compares the proofs with the
+   theory (Bouton, 1901: the player to move loses exactly when the heaps' sizes XOR to zero).
+2. :func:`c_sweep` - the exploration constant C against the share of tic-tac-toe games lost to perfect
+   play, at a fixed budget, with Wilson intervals.
+3. :func:`flat_versus_uct_on_nim` - flat Monte Carlo against UCT at the same budget on Nim.
+"""
+from __future__ import annotations
+
+from collections.abc import Sequence
+from functools import reduce
+from operator import xor
+
+from article_kit.errors import InputError
+from article_kit.mcts.experiments import wilson
+from article_kit.mcts.players import PerfectPlayer, flat, mcts, tournament
+from article_kit.mcts.search import MonteCarlo
+from article_kit.mcts.tictactoe import TicTacToe
+
+NimState = tuple[tuple[int, ...], int]
+"""``(heap sizes, player to move)``."""
+
+
+class Nim:
+    """Nim, normal play: take one or more objects from one heap; whoever takes the last object wins.
+
+    A play is ``(heap index, how many to take)``. Only the article's five methods: the search falls
+    back on its generic rollout, expansion and winning-play check for any such board.
+    """
+
+    def __init__(self, heaps: Sequence[int] = (3, 4, 5)) -> None:
+        if not heaps or any(not isinstance(h, int) or h < 0 for h in heaps):
+            raise InputError("heaps are whole numbers >= 0", field="heaps", value=heaps)
+        self.heaps = tuple(heaps)
+
+    def start(self) -> NimState:
+        return (self.heaps, 1)
+
+    def current_player(self, state: NimState) -> int:
+        return state[1]
+
+    def next_state(self, state: NimState, play: tuple[int, int]) -> NimState:
+        heaps, player = state
+        i, take = play
+        if not (0 <= i < len(heaps) and 1 <= take <= heaps[i]):
+            raise InputError("not a legal Nim play (heap index, 1..heap size)", field="play", value=play)
+        return (heaps[:i] + (heaps[i] - take,) + heaps[i + 1:], 3 - player)
+
+    def legal_plays(self, state_history: Sequence[NimState]) -> list[tuple[int, int]]:
+        heaps, _ = state_history[-1]
+        return [(i, take) for i, h in enumerate(heaps) for take in range(1, h + 1)]
+
+    def winner(self, state_history: Sequence[NimState]) -> int:
+        heaps, player = state_history[-1]
+        return 0 if any(heaps) else 3 - player  # the player who just took the last object
+
+
+def nim_sum(heaps: Sequence[int]) -> int:
+    """XOR of the heap sizes: zero exactly when the player to move loses with perfect play."""
+    return reduce(xor, heaps, 0)
+
+
+def nim_check(heaps: Sequence[int] = (3, 4, 5), playouts: int = 20_000, seed: int = 0) -> tuple[str | None, bool, tuple]:
+    """Search ``heaps`` with UCT + solver: (the root's proof for the player to move, whether the theory
+    says that player wins, the chosen play). With a winning play the chosen one leaves a nim-sum of 0."""
+    board = Nim(heaps)
+    ai = MonteCarlo(board, playouts=playouts, seed=seed)
+    ai.update(board.start())
+    play = ai.get_play()
+    return ai.last_search.proven, nim_sum(heaps) != 0, play
+
+
+def c_sweep(values: Sequence[float] = (0.0, 0.5, 1.4, 3.0), playouts: int = 100, games: int = 100,
+            seed: int = 7) -> list[tuple[float, int, int, tuple[float, float]]]:
+    """Losses of UCT (solver off) against perfect tic-tac-toe at each C: ``(C, losses, games, Wilson)``."""
+    rows = []
+    for C in values:
+        r = tournament(TicTacToe(), mcts(playouts=playouts, C=C, solver=False), PerfectPlayer, games=games,
+                       seed=seed, progress=False)
+        rows.append((C, r.losses, r.games, wilson(r.losses, r.games)))
+    return rows
+
+
+def flat_versus_uct_on_nim(heaps: Sequence[int] = (3, 4, 5), playouts: int = 200, games: int = 40,
+                           seed: int = 3) -> tuple[float, tuple[float, float]]:
+    """UCT (solver off) against flat Monte Carlo on Nim, colours alternating: UCT's score and its interval.
+
+    (3, 4, 5) is a first-player win, so each side wins when it moves first and plays well."""
+    board = Nim(heaps)
+    r = tournament(board, mcts(playouts=playouts, solver=False), flat(playouts), games=games, seed=seed,
+                   progress=False)
+    return r.score, wilson(r.wins + 0.5 * r.draws, r.games)

@@ -1,0 +1,48 @@
+"""Worked solutions of the timeline notebook's exercises.
+
+1. :func:`before_linux_1_0` - a new claim: Murdock installed Linux, and announced Debian, before
+   Linux 1.0 existed (a ``gap`` claim of at least one day, checked like the article's own).
+2. :func:`settle_following_week` - what data would settle "the following week": the same two rows with
+   dates known to the day (hypothetical ones, in a copy of the CSV), and the claim checked again.
+"""
+from __future__ import annotations
+
+import csv
+from datetime import date
+from pathlib import Path
+
+from article_kit.timeline.claims import ARTICLE_CLAIMS, Claim, ClaimResult, check_claim, check_claims
+from article_kit.timeline.events import COLUMNS, DEFAULT_PATH, by_key, load
+
+
+def before_linux_1_0() -> list[ClaimResult]:
+    """Murdock's install (February 1993) and the Debian announcement (16 August 1993) came before
+    Linux 1.0 (14 March 1994): gaps of at least one day."""
+    claims = (
+        Claim("install_before_1_0", "Murdock installed Linux before 1.0 existed", "gap", "murdock_dorm_install",
+              "linux_1_0", 1, float("inf"), "days"),
+        Claim("debian_before_1_0", "Debian was announced before Linux 1.0", "gap", "murdock_debian_announce",
+              "linux_1_0", 1, float("inf"), "days"),
+    )
+    return check_claims(load(), claims)
+
+
+def settle_following_week(folder: Path, request: date = date(1992, 12, 14),
+                          account: date = date(1992, 12, 21)) -> tuple[ClaimResult, ClaimResult]:
+    """Write a copy of the dataset whose request and account rows carry day dates (hypothetical), and
+    check "the following week" against the original and the copy: (before, after)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    copy = folder / "linux_timeline_days.csv"
+    with DEFAULT_PATH.open(encoding="utf-8", newline="") as src:
+        rows = list(csv.DictReader(src))
+    for row in rows:
+        if row["id"] in ("murdock_sequent_request", "murdock_sage_account"):
+            day = request if row["id"] == "murdock_sequent_request" else account
+            row.update(date=day.isoformat(), precision="day",
+                       note="Hypothetical day date, to show what would settle the claim.")
+    with copy.open("w", encoding="utf-8", newline="") as dst:
+        writer = csv.DictWriter(dst, fieldnames=COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+    claim = next(c for c in ARTICLE_CLAIMS if c.key == "following_week")
+    return check_claim(claim, by_key(load())), check_claim(claim, by_key(load(copy)))
