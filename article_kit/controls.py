@@ -172,14 +172,15 @@ class Panel:
 
 def _check_value(name: str, control: Any, value: Any) -> None:
     """Refuse a value a widget would clamp or reject, rather than let it change silently."""
+    many = isinstance(value, (tuple, list))  # a range slider's (low, high) or a multiple selection
+    values = list(value) if many else [value]
     low, high = getattr(control, "min", None), getattr(control, "max", None)
-    if low is not None and high is not None and not isinstance(value, (tuple, list)):
-        if not low <= value <= high:
-            raise InputError(f"control {name} takes values from {low} to {high}", field=name, value=value)
+    if low is not None and high is not None and not all(low <= v <= high for v in values):
+        raise InputError(f"control {name} takes values from {low} to {high}", field=name, value=value)
     options = getattr(control, "options", None)
     if options is not None:
         allowed = [o[1] if isinstance(o, tuple) else o for o in options]
-        if value not in allowed:
+        if not all(v in allowed for v in values):
             raise InputError(f"control {name} takes one of {allowed}", field=name, value=value)
 
 

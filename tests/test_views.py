@@ -110,6 +110,17 @@ def test_panel_refuses_values_a_widget_would_clamp_or_reject():
     assert calls == [(3, "a")] and panel.values == {"n": 3, "title": "a"}
 
 
+def test_panel_takes_ranges_and_multiple_selections_checked_element_by_element():
+    panel = controls.Panel(lambda span, lanes: (span, lanes),
+                           {"span": w.IntRangeSlider(value=(2, 5), min=0, max=10),
+                            "lanes": w.SelectMultiple(options=["gnu", "linux", "minix"], value=("gnu",))})
+    assert panel.set(span=(1, 9), lanes=("linux", "minix")) == ((1, 9), ("linux", "minix"))
+    with pytest.raises(InputError, match="from 0 to 10"):
+        panel.set(span=(1, 11))
+    with pytest.raises(InputError, match="takes one of"):
+        panel.set(lanes=("linux", "bsd"))
+
+
 def test_panel_static_picture_shows_the_settings_and_the_figure():
     panel, _ = _panel()
     panel.set(n=4)
