@@ -94,6 +94,19 @@ def figure(fig: Figure, number: str, caption: str, alt: str, *, name: str | None
     return FigureOutput(fig, number, caption, alt, name=name, width=width)
 
 
+def registered(article: str, name: str, number: str, alt: str, **kwargs: Any) -> FigureOutput:
+    """Draw the registered figure ``article/name`` (``kwargs`` override its registered arguments) and show
+    it as Figure ``number`` with its registered caption, so the notebook and the print edition agree."""
+    from article_kit import export
+
+    entries = {e.name: e for e in export.figures(article)}
+    if name not in entries:
+        raise InputError(f"no such {article} figure; known: {', '.join(entries)}", field="name", value=name)
+    entry = entries[name]
+    fig = entry.func(**{**entry.kwargs, **kwargs})
+    return figure(fig, number, entry.caption, alt, name=f"{article}/{name}")
+
+
 class TableOutput:
     """Rows shown as an HTML table, with wrong cells marked, and a fixed-width text fallback."""
 

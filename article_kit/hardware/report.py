@@ -15,8 +15,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
-from article_kit import display, export
-from article_kit.errors import InputError
+from article_kit import display
 
 from .cashflow import key_months
 from .model import Product
@@ -45,12 +44,7 @@ ALT = {
 
 def show(name: str, number: str, **kwargs: Any) -> display.FigureOutput:
     """Draw the registered hardware figure ``name`` (``kwargs`` override its arguments) as ``number``."""
-    entries = {e.name: e for e in export.figures("hardware")}
-    if name not in entries:
-        raise InputError(f"no such hardware figure; known: {', '.join(entries)}", field="name", value=name)
-    e = entries[name]
-    fig = e.func(**{**e.kwargs, **kwargs})
-    return display.figure(fig, number, e.caption, ALT[name], name=f"hardware/{name}")
+    return display.registered("hardware", name, number, ALT[name], **kwargs)
 
 
 #: The rule behind each number of :meth:`.Product.summary`.

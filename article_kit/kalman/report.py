@@ -10,8 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from article_kit import display, export
-from article_kit.errors import InputError
+from article_kit import display
 from article_kit.kalman.gaussian import eq11_as_printed, gaussian_product
 from article_kit.kalman.scenario import RobotRun, SeedStudy
 
@@ -41,13 +40,8 @@ ALT = {
 
 
 def show(name: str, number: str, **kwargs: Any) -> display.FigureOutput:
-    """Draw the registered Kalman figure ``name`` (``kwargs`` override its registered arguments) as ``number``."""
-    entries = {e.name: e for e in export.figures("kalman")}
-    if name not in entries:
-        raise InputError(f"no such Kalman figure; known: {', '.join(entries)}", field="name", value=name)
-    e = entries[name]
-    fig = e.func(**{**e.kwargs, **kwargs})
-    return display.figure(fig, number, e.caption, ALT[name], name=f"kalman/{name}")
+    """Draw the registered Kalman figure ``name`` (``kwargs`` override its arguments) as ``number``."""
+    return display.registered("kalman", name, number, ALT[name], **kwargs)
 
 
 def _pct(x: float) -> str:
