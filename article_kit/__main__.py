@@ -27,7 +27,7 @@ commands:
 """
 
 #: The games of ``play``: name -> module with ``main(argv) -> int``.
-GAMES = {"connect4": "article_kit.mcts.play", "tictactoe": "article_kit.mcts.play",
+GAMES = {"connect4": "article_kit.mcts.match", "tictactoe": "article_kit.mcts.match",
          "platformer": "article_kit.platformer.play"}
 
 

@@ -25,7 +25,7 @@ from article_kit.errors import InputError
 from article_kit.mcts.connect_four import HEIGHT, H1, WIDTH, ConnectFour
 from article_kit.mcts.experiments import DRAW_OR_LOSE, FORCED_BLOCK_PLAYS, tree_records, wilson
 from article_kit.mcts.figures import PHASE_POSITION, PLAYER_COLORS, _layout
-from article_kit.mcts.play import GAMES, Match, stats_text
+from article_kit.mcts.match import GAMES, Match, stats_text
 from article_kit.mcts.players import FlatMonteCarlo, PerfectPlayer, flat, mcts, tournament
 from article_kit.mcts.search import MonteCarlo
 from article_kit.mcts.tictactoe import TicTacToe

@@ -1,15 +1,19 @@
 """UCT (Monte Carlo Tree Search with UCB1 selection) after Bradberry's ``MonteCarlo`` class, repaired.
 
-The article's four phases, one call of :meth:`MonteCarlo.run_simulation` each:
+The article's four phases, one method of :class:`MonteCarlo` each, run in order by one call of
+:meth:`MonteCarlo.run_simulation`:
 
-1. *selection* - from the root, while every legal play of a position already has a record, pick the
-   child with the largest UCB1 bound ``wins/plays + C * sqrt(ln(parent plays) / plays)`` (the article's
-   confidence-interval formula with ``sqrt(2)`` replaced by the tunable ``C``, default 1.4);
-2. *expansion* - at the first position with an unrecorded play, pick one of those plays at random and
-   add a record for it;
-3. *simulation* - play random moves from there to the end of the game (the board's ``rollout``);
-4. *back-propagation* - every record on the path gets one more play, and the reward of the player who
-   moved into it: 1 for a win, 1/2 for a draw (the article counts a draw as a loss for both), 0 for a loss.
+1. *selection* (:meth:`~MonteCarlo.select`) - from the root, while every legal play of a position already
+   has a record, pick the child with the largest UCB1 bound ``wins/plays + C * sqrt(ln(parent plays) /
+   plays)`` (the article's confidence-interval formula with ``sqrt(2)`` replaced by the tunable ``C``,
+   default 1.4);
+2. *expansion* (:meth:`~MonteCarlo.expand`) - at the first position with an unrecorded play, pick one of
+   those plays at random and add a record for it;
+3. *simulation* (:meth:`~MonteCarlo.simulate`) - play random moves from there to the end of the game (the
+   board's ``rollout``);
+4. *back-propagation* (:meth:`~MonteCarlo.backpropagate`) - every record on the path gets one more play,
+   and the reward of the player who moved into it: 1 for a win, 1/2 for a draw (the article counts a draw
+   as a loss for both), 0 for a loss.
 
 What we do beyond (and instead of) the article's listings is listed in :data:`ARTICLE_FIXES`.
 """
@@ -258,80 +262,95 @@ class MonteCarlo:
         return self._simulate(self._ensure_root())
 
     def _simulate(self, root: Node) -> int:
-        """:meth:`run_simulation` from ``root`` (the hot loop: the four phases written out in one function,
-        with the board's ``expand`` and ``rollout`` hooks and everything else bound to local names)."""
-        rng, C, max_moves, solver = self.rng, self.C, self.max_moves, self.solver
-        floor = -math.inf
-        history = self.states[:]
-        node = root
-        path = [root]
-        depth = 0
-        while True:
-            if solver and node.solved is not None:
-                outcome = node.solved
-                break
-            untried = node.untried
-            if untried:  # phase 2, expansion: a random untried play gets a node
-                i = rng.randrange(len(untried))
-                untried[i], untried[-1] = untried[-1], untried[i]
-                play = untried.pop()
-                state, to_move, result, legal, win = self._expand(history, play)
-                if result:
-                    child = Node(play, state, node.to_move, to_move, result, [])
-                elif not legal:
-                    raise no_legal_plays_error(self.board, state)
-                elif solver and win is not None:
-                    child = Node(play, state, node.to_move, to_move, to_move, list(legal), win)
-                else:
-                    child = Node(play, state, node.to_move, to_move, None, list(legal))
-                node.children[play] = child
-                path.append(child)
-                depth += 1
-                if depth > self.max_depth:
-                    self.max_depth = depth
-                if solver and child.solved is not None:
-                    outcome = child.solved
-                elif depth >= max_moves:
-                    outcome = 0
-                else:  # phase 3, simulation
-                    history.append(state)
-                    outcome = self._rollout(history, rng, max_moves - depth)
-                break
-            children = node.children
-            if not children:  # terminal (only reached without the solver)
-                outcome = node.solved
-                break
-            # phase 1, selection by UCB1: score + C sqrt(ln N / n); with the solver a proven draw scores 1/2
-            # and a child proven lost for the player to move scores -inf (a proven win would have solved `node`)
-            k = C * sqrt(log(node.visits))
-            best_value = floor
-            for child in children.values():
-                value = child.score + k * child.inv_sqrt
-                if value > best_value:
-                    node, best_value = child, value
-            history.append(node.state)
-            path.append(node)
-            depth += 1
-            if depth >= max_moves:
-                outcome = 0
-                break
-        # phase 4, back-propagation: one more play for every node on the path, 1 for the winner, 1/2 each
-        # for a draw or a cut-off playout; nodes above the last one are unproven, so their score is the mean
-        draw = 0.5 if outcome <= 0 else 0.0  # TIE is -1, a cut-off playout 0
-        for n in path:
-            visits = n.visits = n.visits + 1
-            reward = n.reward = n.reward + (1.0 if outcome == n.mover else draw)
-            n.inv_sqrt = 1.0 / sqrt(visits)
-            n.score = reward / visits
-        if solver and n.solved is not None:
-            n.score = _score(n)
-            self._prove(path)
+        """:meth:`run_simulation` from ``root``: the article's four phases in order. Expansion and
+        simulation are skipped when selection ends the playout: after ``max_moves`` plies (a cut-off
+        playout, a draw) or at a proven or finished position (whose result is known)."""
+        path = self.select(root)
+        leaf = path[-1]
+        if len(path) > self.max_moves:
+            outcome = 0
+        elif leaf.untried and not (self.solver and leaf.solved is not None):
+            history = self.states + [node.state for node in path[1:]]
+            self.expand(path, history)
+            outcome = self.simulate(path, history)
+        else:
+            outcome = leaf.solved
+        self.backpropagate(path, outcome)
         self.last_path = path
         return outcome
 
+    def select(self, root: Node) -> list[Node]:
+        """Phase 1, selection: from ``root``, while a position has no untried play, follow the child with
+        the largest UCB1 bound ``score + C sqrt(ln N) / sqrt(n)`` (``score`` is the mean reward, or the
+        proven value with the solver; the first child expanded wins a tie). Stops at a position with an
+        untried play, at a proven or finished one, or after ``max_moves`` plies; returns the path."""
+        node, path = root, [root]
+        while (len(path) <= self.max_moves and not node.untried and node.children
+               and not (self.solver and node.solved is not None)):
+            k = self.C * sqrt(log(node.visits))
+            node = max(node.children.values(), key=lambda child: child.score + k * child.inv_sqrt)
+            path.append(node)
+        return path
+
+    def expand(self, path: list[Node], history: list[Hashable]) -> Node:
+        """Phase 2, expansion: one untried play of the last node of ``path``, chosen at random, gets a node
+        of its own (see :meth:`_child`), which is appended to ``path`` and returned. ``history`` holds the
+        game's positions up to that last node."""
+        leaf, untried = path[-1], path[-1].untried
+        i = self.rng.randrange(len(untried))
+        untried[i], untried[-1] = untried[-1], untried[i]  # move the chosen play to the end: a cheap pop
+        play = untried.pop()
+        child = leaf.children[play] = self._child(leaf, play, history)
+        path.append(child)
+        self.max_depth = max(self.max_depth, len(path) - 1)
+        return child
+
+    def _child(self, parent: Node, play: Play, history: list[Hashable]) -> Node:
+        """The new node for ``play`` from ``parent``: the board's ``expand`` hook gives in one call the new
+        position, the player to move, the result if the game is over, the legal plays and a winning play
+        if there is one. A finished game, or (solver on) a win at once for the player to move, is proven."""
+        state, to_move, result, legal, win = self._expand(history, play)
+        if result:
+            return Node(play, state, parent.to_move, to_move, solved=result, untried=[])
+        if not legal:
+            raise no_legal_plays_error(self.board, state)
+        if self.solver and win is not None:
+            return Node(play, state, parent.to_move, to_move, solved=to_move, untried=list(legal), winning=win)
+        return Node(play, state, parent.to_move, to_move, untried=list(legal))
+
+    def simulate(self, path: list[Node], history: list[Hashable]) -> int:
+        """Phase 3, simulation: the result of a game from the new node at the end of ``path`` (``history``
+        holds the positions before it): the node's proof if the solver has one, a draw (0) if the playout
+        has used up ``max_moves`` plies, else the board's ``rollout`` hook: random plays to the end of the
+        game (or to ``max_moves`` plies, again a draw)."""
+        leaf, depth = path[-1], len(path) - 1
+        if self.solver and leaf.solved is not None:
+            return leaf.solved
+        if depth >= self.max_moves:
+            return 0
+        history.append(leaf.state)
+        return self._rollout(history, self.rng, self.max_moves - depth)
+
+    def backpropagate(self, path: list[Node], outcome: int) -> None:
+        """Phase 4, back-propagation: one more visit for every node on ``path`` and a reward for the player
+        who moved into it: 1 for a win, 1/2 for a draw (``TIE``, -1) or a cut-off playout (0), 0 for a
+        loss; ``score`` becomes the mean reward. With the solver, a proof at the end of the path is then
+        backed up the path by :meth:`_prove`."""
+        draw = 0.5 if outcome <= 0 else 0.0
+        for node in path:
+            node.visits += 1
+            node.reward += 1.0 if outcome == node.mover else draw
+            node.inv_sqrt = 1.0 / sqrt(node.visits)
+            node.score = node.reward / node.visits
+        if self.solver and path[-1].solved is not None:
+            self._prove(path)
+
     def _prove(self, path: list[Node]) -> None:
-        """MCTS-solver: back a proof at the end of ``path`` up as far as it goes (a child proven a win for
-        the player to move proves the parent; all children proven proves it with the best of their results)."""
+        """MCTS-solver: give the proven node at the end of ``path`` its proven value as ``score`` and back
+        the proof up as far as it goes (a child proven a win for the player to move proves the parent; all
+        children proven proves it with the best of their results). Selection stops at a proven node, so
+        the nodes above it are unproven: their score stays the mean reward until this proves them."""
+        path[-1].score = _score(path[-1])
         for k in range(len(path) - 1, 0, -1):
             child, parent = path[k], path[k - 1]
             if child.solved is None or parent.solved is not None:
@@ -363,21 +382,21 @@ class MonteCarlo:
         n_legal = len(root.untried) + len(root.children)
         runs = 0
         if (n_legal > 1 or root.children) and deadline is None:  # a playout budget only: count
-            simulate, solver = self._simulate, self.solver
+            playout, solver = self._simulate, self.solver
             if not (solver and root.solved is not None):
                 for runs in range(1, max(budget, n_legal) + 1):
-                    simulate(root)
+                    playout(root)
                     if solver and root.solved is not None:
                         break
         elif n_legal > 1 or root.children:
-            simulate, solver, clock = self._simulate, self.solver, _time.perf_counter
+            playout, solver, clock = self._simulate, self.solver, _time.perf_counter
             while root.solved is None or not solver:
                 if runs >= n_legal and (
                     (budget is not None and runs >= budget)
                     or (deadline is not None and clock() >= deadline)
                 ):
                     break
-                simulate(root)
+                playout(root)
                 runs += 1
         play = self._choose(root)
         self.last_search = SearchResult(

@@ -1,11 +1,11 @@
 """The algorithm on the page: the claim checker's interval rule, shown from the package's own source."""
 from __future__ import annotations
 
-from article_kit.mcts.source import Listing, listing
+from article_kit.display import Listing, source
 
 
 def checker_listing() -> Listing:
     """:func:`~article_kit.timeline.claims.check_claim` and the verdict rule it applies."""
     from article_kit.timeline import claims
 
-    return listing(claims._verdict, claims.check_claim)
+    return source(claims._verdict, claims.check_claim)

@@ -5,7 +5,7 @@ import pytest
 
 from article_kit.__main__ import main as cli
 from article_kit.errors import InputError
-from article_kit.mcts.play import Match, main, stats_text
+from article_kit.mcts.match import Match, main, stats_text
 
 
 def test_the_bot_blocks_and_wins_at_tic_tac_toe():
