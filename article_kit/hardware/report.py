@@ -44,7 +44,7 @@ ALT = {
 
 def show(name: str, number: str, **kwargs: Any) -> display.FigureOutput:
     """Draw the registered hardware figure ``name`` (``kwargs`` override its arguments) as ``number``."""
-    return display.registered("hardware", name, number, ALT[name], **kwargs)
+    return display.registered("hardware", name, number, ALT.get(name, name), **kwargs)
 
 
 #: The rule behind each number of :meth:`.Product.summary`.

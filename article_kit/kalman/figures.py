@@ -173,7 +173,7 @@ def plot_gaussian_product_1d(mu0: float = 0.0, var0: float = 4.0, mu1: float = 3
     ax.plot(x, pdf(x, mu1, var1), color=GREEN, linestyle="--", label="measurement μ₁, σ₁²")
     ax.plot(x, pdf(x, mu0, var0) * pdf(x, mu1, var1), color=BLACK, linestyle=":", label="raw product")
     ax.fill_between(x, pdf(x, mu, var), color=BLUE, alpha=0.25, linewidth=0)
-    ax.plot(x, pdf(x, mu, var), color=BLUE, linestyle="-", linewidth=1.6, label=f"renormalised, σ² = {var:.2g}")
+    ax.plot(x, pdf(x, mu, var), color=BLUE, linestyle="-", linewidth=2.0, label=f"renormalised, σ² = {var:.2g}")
     ax.plot(x, pdf(x, mu, printed), color=GREY, linestyle="-.", label=f"eq. 11 as printed, σ² = {printed:.3g}")
     ax.set_xlabel("x")
     ax.set_ylabel("density")

@@ -41,7 +41,7 @@ ALT = {
 
 def show(name: str, number: str, **kwargs: Any) -> display.FigureOutput:
     """Draw the registered Kalman figure ``name`` (``kwargs`` override its arguments) as ``number``."""
-    return display.registered("kalman", name, number, ALT[name], **kwargs)
+    return display.registered("kalman", name, number, ALT.get(name, name), **kwargs)
 
 
 def _pct(x: float) -> str:
