@@ -6,6 +6,7 @@ unexecuted (or executed out of order) would pass nbval while testing nothing.
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -44,3 +45,38 @@ def test_saved_without_live_widget_state(name):
     views = [i for i, c in enumerate(nb["cells"]) for o in c.get("outputs", [])
              if "application/vnd.jupyter.widget-view+json" in o.get("data", {})]
     assert not views, f"{name}: cells {views} saved a live widget; run python -m article_kit.nbtools on it"
+
+
+CODE = re.compile(r"```.*?```|`[^`\n]*`", re.S)
+DOLLAR_DIGIT = re.compile(r"(?<![\\$])\$(?=\d)")
+
+
+def currency_dollars(markdown: str) -> list[str]:
+    """Unescaped dollars before a digit that open no formula: there is no closing dollar, or the span to
+    it ends in a space or holds prose (``$2\\sigma$`` and ``$12 - z$`` are math; ``$5 and $6`` and
+    ``$99 list price, ... $32`` are money). Every renderer pairs dollars into a formula, so a currency
+    amount must be written ``\\$99``. Code spans and blocks are left out."""
+    text = CODE.sub("", markdown)
+    found = []
+    for m in DOLLAR_DIGIT.finditer(text):
+        rest = text[m.end():]
+        close = re.search(r"(?<!\\)\$", rest)
+        span = rest[:close.start()] if close else rest
+        if not close or span[-1:].isspace() or re.search(r"[A-Za-z]{3,},? [A-Za-z]{3,}", span):
+            found.append(text[max(0, m.start() - 20):m.start() + 20].replace("\n", " "))
+    return found
+
+
+def test_currency_rule_tells_money_from_math():
+    assert currency_dollars("a \\$99 price and $2\\sigma$ band, $12 - z$, `$5` in code") == []
+    assert len(currency_dollars("between $5 and $6")) == 2
+    assert currency_dollars("costs $32 a unit") == ["costs $32 a unit"]
+    assert currency_dollars("$99 list price, a run of $32") != []
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_no_unescaped_currency_dollar_in_markdown(name):
+    nb = json.loads((NOTEBOOKS / name).read_text(encoding="utf-8"))
+    bad = [(i, hit) for i, c in enumerate(nb["cells"]) if c["cell_type"] == "markdown"
+           for hit in currency_dollars("".join(c["source"]))]
+    assert not bad, f"{name}: currency dollars read as math, write \\$: {bad[:5]}"
