@@ -33,6 +33,7 @@ from pathlib import Path
 import nbformat
 
 from article_kit import ARTICLES, paths
+from article_kit.nbtools import single_escape
 
 NOTEBOOKS = paths.ROOT / "notebooks"
 CONF = paths.ROOT / "book"
@@ -102,7 +103,7 @@ def stage_notebook(nb: nbformat.NotebookNode, name: str) -> tuple[nbformat.Noteb
     code_number = 0
     for i, cell in enumerate(nb.cells):
         if cell.cell_type == "markdown":
-            cell.source = re.sub(r"\]\((?:\./)?00_index\.ipynb", "](index.ipynb", cell.source)
+            cell.source = re.sub(r"\]\((?:\./)?00_index\.ipynb", "](index.ipynb", single_escape(cell.source))
             continue
         if cell.cell_type != "code":
             continue

@@ -17,6 +17,17 @@ import nbformat
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 
 
+def single_escape(markdown: str) -> str:
+    """Markdown for Sphinx and pandoc from Markdown as the notebooks store it.
+
+    A currency dollar is stored as ``\\\\$99``: JupyterLab 4's Markdown parser eats one backslash and its
+    MathJax then pairs bare dollars into a formula (jupyterlab/jupyterlab#8645), so ``\\$99 ... \\$32``
+    renders there as run-on italics. Sphinx (myst) and pandoc read the usual ``\\$``; the book and the
+    print edition pass every markdown cell through this function.
+    """
+    return markdown.replace("\\\\$", "\\$")
+
+
 def strip_widgets(nb: dict[str, Any]) -> int:
     """Remove live-widget outputs and state from a notebook (in place); return how many were removed."""
     removed = 0

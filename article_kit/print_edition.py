@@ -32,6 +32,7 @@ from html.parser import HTMLParser
 from pathlib import Path
 
 from article_kit import ARTICLES, export, paths
+from article_kit.nbtools import single_escape
 
 TEMPLATE = paths.ROOT / "print" / "book.typ"
 NOTEBOOKS = paths.ROOT / "notebooks"
@@ -74,7 +75,7 @@ def markdown_to_typst(chunks: list[str], shift: int = 0) -> list[str]:
 
     if not chunks:
         return []
-    joined = f"\n\n{_SEP}\n\n".join(chunks)
+    joined = f"\n\n{_SEP}\n\n".join(single_escape(c) for c in chunks)
     args = ["--wrap=none"] + ([f"--shift-heading-level-by={shift}"] if shift else [])
     typst = pypandoc.convert_text(joined, "typst", format=PANDOC_FROM, extra_args=args)
     parts = re.split(rf"\n*^{_SEP}$\n*", typst, flags=re.M)

@@ -48,17 +48,19 @@ def test_saved_without_live_widget_state(name):
 
 
 CODE = re.compile(r"```.*?```|`[^`\n]*`", re.S)
-DOLLAR_DIGIT = re.compile(r"(?<![\\$])\$(?=\d)")
+BARE = re.compile(r"(?<![\\$])\$(?=\d)")
+SINGLE = re.compile(r"(?<!\\)\\\$(?=\d)")
 
 
 def currency_dollars(markdown: str) -> list[str]:
-    """Unescaped dollars before a digit that open no formula: there is no closing dollar, or the span to
-    it ends in a space or holds prose (``$2\\sigma$`` and ``$12 - z$`` are math; ``$5 and $6`` and
-    ``$99 list price, ... $32`` are money). Every renderer pairs dollars into a formula, so a currency
-    amount must be written ``\\$99``. Code spans and blocks are left out."""
+    """Currency dollars that some renderer reads as math. A bare dollar before a digit is money when it
+    opens no formula: there is no closing dollar, or the span to it ends in a space or holds prose
+    (``$2\\sigma$`` and ``$12 - z$`` are math; ``$5 and $6`` is money). Money must be written
+    ``\\\\$99``: a single ``\\$99`` is still paired into a formula by JupyterLab 4 (its Markdown
+    parser eats the backslash; jupyterlab/jupyterlab#8645). Code spans and blocks are left out."""
     text = CODE.sub("", markdown)
-    found = []
-    for m in DOLLAR_DIGIT.finditer(text):
+    found = [text[max(0, m.start() - 20):m.start() + 20] for m in SINGLE.finditer(text)]
+    for m in BARE.finditer(text):
         rest = text[m.end():]
         close = re.search(r"(?<!\\)\$", rest)
         span = rest[:close.start()] if close else rest
@@ -68,9 +70,10 @@ def currency_dollars(markdown: str) -> list[str]:
 
 
 def test_currency_rule_tells_money_from_math():
-    assert currency_dollars("a \\$99 price and $2\\sigma$ band, $12 - z$, `$5` in code") == []
+    assert currency_dollars("a \\\\$99 price and $2\\sigma$ band, $12 - z$, `$5` in code") == []
     assert len(currency_dollars("between $5 and $6")) == 2
     assert currency_dollars("costs $32 a unit") == ["costs $32 a unit"]
+    assert currency_dollars("a \\$99 list price") != []  # JupyterLab still reads it as math
     assert currency_dollars("$99 list price, a run of $32") != []
 
 
@@ -79,4 +82,4 @@ def test_no_unescaped_currency_dollar_in_markdown(name):
     nb = json.loads((NOTEBOOKS / name).read_text(encoding="utf-8"))
     bad = [(i, hit) for i, c in enumerate(nb["cells"]) if c["cell_type"] == "markdown"
            for hit in currency_dollars("".join(c["source"]))]
-    assert not bad, f"{name}: currency dollars read as math, write \\$: {bad[:5]}"
+    assert not bad, f"{name}: currency dollars read as math, write \\\\$: {bad[:5]}"
