@@ -9,10 +9,11 @@ Notebook 05's helpers: :mod:`.report` (numbered figures and rendered tables with
 from .breakeven import break_even_volume, net_profit_curve
 from .cashflow import CashFlow, KeyMonths, cash_flow, key_months
 from .inputs import BOLT_O_PHONES, bolt_o_phones, load
-from .model import CHANNEL_NAMES, Product
+from .model import Product
 from .printed import (Comparison, Erratum, Footing, PrintedCell, audit, errata, footings, implied_unit_cost,
                       printed_cells, side_by_side)
 from .scale import article_scale, at_scale, cost_stack, scale_table
+from .schema import CHANNEL_NAMES
 from .tables import Table, money, percent, round_half_up
 from .uncertainty import MonteCarlo, TornadoBar, monte_carlo, tornado
 

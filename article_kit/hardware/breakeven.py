@@ -13,10 +13,9 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import brentq
 
-from article_kit.errors import InputError
-
 from .model import Number, Product
 from .scale import at_scale
+from .schema import POSITIVE, flag, number
 
 MAX_VOLUME = 1e8
 
@@ -27,7 +26,7 @@ def break_even_volume(model: Product, channel: str, scaled: bool = False) -> flo
     ``scaled=False`` keeps every input at its file value; ``scaled=True`` applies the scale model
     and searches volumes from 1 to :data:`MAX_VOLUME` units. Round up for a whole number of units.
     """
-    if not scaled:
+    if not flag(scaled, "scaled"):
         econ = model.channel(channel)
         contribution = econ["contribution_per_unit"]
         if contribution <= 0:
@@ -46,8 +45,6 @@ def break_even_volume(model: Product, channel: str, scaled: bool = False) -> flo
 
 def net_profit_curve(model: Product, channel: str, volumes: Number, scaled: bool = False) -> np.ndarray:
     """Net profit of a run at each volume (vectorised over ``volumes``), with or without scale effects."""
-    v = np.asarray(volumes, dtype=float)
-    if np.any(v <= 0):
-        raise InputError("volumes must be positive", field="volumes", value=volumes)
-    m = at_scale(model.as_float(), v) if scaled else model.as_float().at_volume(v)
+    v = np.asarray(number(volumes, "volumes", POSITIVE), dtype=float)
+    m = at_scale(model.as_float(), v) if flag(scaled, "scaled") else model.as_float().at_volume(v)
     return np.asarray(m.net_profit(channel), dtype=float)

@@ -26,6 +26,7 @@ import numpy as np
 from article_kit.errors import InputError
 
 from .model import Product
+from .schema import MAX_DAYS, suggest, whole
 
 DAYS_PER_MONTH = 30
 
@@ -88,9 +89,8 @@ def cash_flow(model: Product, channel: str, payment_terms_days: int = 0) -> Cash
     spec: CashflowSpec | None = model.cashflow
     if spec is None:
         raise InputError("the product file has no [cashflow] section", file=model.source, field="cashflow")
-    if isinstance(payment_terms_days, bool) or not isinstance(payment_terms_days, int) or payment_terms_days < 0:
-        raise InputError("payment terms must be a whole number of days >= 0", field="payment_terms_days",
-                         value=payment_terms_days)
+    payment_terms_days = whole(payment_terms_days, "payment_terms_days", 0, MAX_DAYS,
+                               reason="payment terms must be a whole number of days")
     econ = model.channel(channel)  # also rejects an unknown channel
     months_f = float(model.values["development.months"])
     dev_months = int(round(months_f))
@@ -168,46 +168,32 @@ def _months(days: int) -> int:
 
 
 def read_cashflow(reader: Any, model: Product) -> CashflowSpec | None:
-    """Check and build the optional ``[cashflow]`` section (called by the loader)."""
+    """Build the optional ``[cashflow]`` section (called by the loader).
+
+    The schema has checked keys, types and ranges; here: the names it refers to exist (fixed costs,
+    COGS lines, channels) and no COGS line is both a CM line and a shipment line.
+    """
     raw = reader.raw.get("cashflow")
     if raw is None:
         return None
-    where = "cashflow"
-
-    def whole(x: Any, low: int, field: str) -> int:
-        if isinstance(x, bool) or not isinstance(x, int) or x < low:
-            raise reader.fail(f"must be a whole number >= {low}", where, field, key=field.split(".")[1],
-                              value=x)
-        return x
-
-    fixed_keys = [f.key for f in model.fixed]
-    fixed_month = {}
-    for k, m in dict(raw.get("fixed_month", {})).items():
-        if k not in fixed_keys:
-            raise reader.fail(f"unknown fixed cost; known: {', '.join(fixed_keys)}", where,
-                              "cashflow.fixed_month", value=k)
-        fixed_month[k] = whole(m, 1, "cashflow.fixed_month")
-    cogs_keys = [c.key for c in model.cogs]
-    lines = {}
-    for field in ("cm_lines", "shipment_lines"):
-        keys = raw.get(field, [])
-        if not isinstance(keys, list):
-            raise reader.fail("must be a list of COGS line keys", where, f"cashflow.{field}", value=keys)
-        for k in keys:
-            if k not in cogs_keys:
-                raise reader.fail(f"unknown COGS line; known: {', '.join(cogs_keys)}", where,
-                                  f"cashflow.{field}", value=k)
-        lines[field] = tuple(keys)
-    both = set(lines["cm_lines"]) & set(lines["shipment_lines"])
+    _known(reader, list(raw["fixed_month"]), [f.key for f in model.fixed], "fixed cost", "fixed_month")
+    cogs = [c.key for c in model.cogs]
+    _known(reader, raw["cm_lines"], cogs, "COGS line", "cm_lines")
+    _known(reader, raw["shipment_lines"], cogs, "COGS line", "shipment_lines")
+    both = set(raw["cm_lines"]) & set(raw["shipment_lines"])
     if both:
-        raise reader.fail("a COGS line cannot be both a CM line and a shipment line", where,
+        raise reader.fail("a COGS line cannot be both a CM line and a shipment line", ("cashflow", "shipment_lines"),
                           "cashflow.shipment_lines", value=sorted(both))
-    receivable = {}
-    for ch, days in dict(raw.get("receivable_days", {})).items():
-        if ch not in model.channel_specs:
-            raise reader.fail(f"unknown channel; known: {', '.join(model.channel_specs)}", where,
-                              "cashflow.receivable_days", value=ch)
-        receivable[ch] = whole(days, 0, "cashflow.receivable_days")
-    return CashflowSpec(fixed_month, lines["cm_lines"], lines["shipment_lines"],
-                        whole(raw.get("transit_months", 1), 0, "cashflow.transit_months"),
-                        whole(raw.get("selling_months", 6), 1, "cashflow.selling_months"), receivable)
+    _known(reader, list(raw["receivable_days"]), list(model.channel_specs), "channel", "receivable_days")
+    return CashflowSpec({k: int(m) for k, m in raw["fixed_month"].items()}, tuple(raw["cm_lines"]),
+                        tuple(raw["shipment_lines"]), int(raw["transit_months"]), int(raw["selling_months"]),
+                        {k: int(d) for k, d in raw["receivable_days"].items()})
+
+
+def _known(reader: Any, names: list[str], known: list[str], noun: str, key: str) -> None:
+    """Each of ``names`` (in ``cashflow.<key>``) must be one of ``known``."""
+    listed = isinstance(reader.raw["cashflow"][key], list)
+    for j, name in enumerate(names):
+        if name not in known:
+            raise reader.fail(suggest(name, known, noun), ("cashflow", key, j if listed else name),
+                              f"cashflow.{key}", value=name)

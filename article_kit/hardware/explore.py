@@ -18,6 +18,7 @@ from .figures import CHANNEL_LABELS, plot_channel_profit, plot_cost_waterfall
 from .inputs import bolt_o_phones
 from .model import Product
 from .report import printed_table
+from .schema import NON_NEGATIVE, number, parameter_range, suggest
 from .tables import money
 
 #: The ``parameter`` control's "no extra change" choice.
@@ -35,8 +36,18 @@ class Economics:
 
 def economics(msrp: float = 99.0, volume: int = 5000, online_margin: float = 0.18, retail_margin: float = 0.40,
               parameter: str = NONE, factor: float = 1.0) -> Economics:
-    """The Bolt-o-Phones with these inputs; ``parameter`` (any name of the product file) is multiplied by ``factor``."""
+    """The Bolt-o-Phones with these inputs; ``parameter`` (any name of the product file) is multiplied by ``factor``.
+
+    Each argument is checked against the range of the parameter it sets (an InputError names the argument).
+    """
     base = bolt_o_phones()
+    for arg, value, name in (("msrp", msrp, "product.msrp"), ("volume", volume, "product.volume"),
+                             ("online_margin", online_margin, "channel.online.margin"),
+                             ("retail_margin", retail_margin, "channel.retail.margin")):
+        number(value, arg, parameter_range(name))
+    number(factor, "factor", NON_NEGATIVE)
+    if parameter != NONE and (not isinstance(parameter, str) or parameter not in base.values):
+        raise InputError(suggest(parameter, base.values, "parameter"), field="parameter", value=parameter)
     changes = {"product.msrp": float(msrp), "product.volume": float(volume),
                "channel.online.margin": float(online_margin), "channel.retail.margin": float(retail_margin)}
     if parameter != NONE:

@@ -33,26 +33,17 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-import numpy as np
-
 from article_kit.errors import InputError
+
+from .schema import COGS_FIELDS, FEE_FIELDS, FIXED_FIELDS, parameter_range, suggest
 
 Number = Any
 """A float, a :class:`fractions.Fraction` or a numpy array of floats (a batch of scenarios)."""
 
-CHANNEL_NAMES = ("direct", "online", "retail")
-COGS_RULES = {
-    "percent_of_bom": ("rate",),
-    "time_at_rate": ("minutes", "rate_per_hour"),
-    "per_unit": ("amounts",),
-    "returns": ("rate", "logistics_per_return"),
-}
-FIXED_RULES = {
-    "hours_at_rate": ("hours", "rate_per_hour", "fixed"),
-    "units_at_bom": ("units",),
-    "count_each": ("count", "each"),
-}
-FEE_KINDS = {"percent_of_price": "rate", "percent_of_cogs": "rate", "per_unit": "amount"}
+COGS_RULES = {rule: tuple(fields) for rule, fields in COGS_FIELDS.items()}
+"""The parameter fields of each COGS rule (declared with their ranges in :mod:`.schema`)."""
+FIXED_RULES = {rule: tuple(fields) for rule, fields in FIXED_FIELDS.items()}
+FEE_KINDS = {kind: next(iter(fields)) for kind, fields in FEE_FIELDS.items()}
 
 
 @dataclass(frozen=True)
@@ -152,10 +143,9 @@ class Product:
     # ----------------------------------------------------------------- parameters
     def __getitem__(self, name: str) -> Number:
         """The value of one parameter, e.g. ``model["channel.retail.margin"]``."""
-        try:
-            return self.values[name]
-        except KeyError:
-            raise InputError("unknown parameter", field="parameter", value=name) from None
+        if not isinstance(name, str) or name not in self.values:
+            raise InputError(suggest(name, self.values, "parameter"), field="parameter", value=name)
+        return self.values[name]
 
     def parameters(self) -> dict[str, Number]:
         """A copy of the flat ``name -> value`` mapping of every numeric input."""
@@ -166,7 +156,9 @@ class Product:
 
         A pattern that matches nothing is an error: it is almost always a typo.
         """
-        patterns = [patterns] if isinstance(patterns, str) else list(patterns)
+        patterns = [patterns] if isinstance(patterns, str) else patterns
+        if not isinstance(patterns, Iterable) or not all(isinstance(p, str) for p in patterns):
+            raise InputError("must be a glob pattern or a list of them", field="parameters", value=patterns)
         names: list[str] = []
         for pattern in patterns:
             hits = fnmatch.filter(self.values, pattern)
@@ -178,13 +170,14 @@ class Product:
     def with_parameters(self, changes: Mapping[str, Number]) -> Product:
         """A copy of the model with some parameters replaced (scalars or equal-length numpy arrays).
 
-        Unknown names and out-of-range values raise :class:`InputError`: margins and rates must lie
-        in [0, 1), the volume and the development months must be positive, everything else >= 0.
+        Unknown names and out-of-range values raise :class:`InputError` (ranges: :func:`check_range`).
         """
+        if not isinstance(changes, Mapping):
+            raise InputError("must be a mapping of parameter name to value", field="changes", value=changes)
         values = dict(self.values)
         for name, value in changes.items():
             if name not in values:
-                raise InputError("unknown parameter", field="parameter", value=name)
+                raise InputError(suggest(name, values, "parameter"), field="parameter", value=name)
             problem = check_range(name, value)
             if problem:
                 raise InputError(problem, field=name, value=value)
@@ -314,11 +307,13 @@ class Product:
         ``fully_loaded_unit_cost``, ``contribution_per_unit`` (price - fees - COGS: what each unit
         adds before fixed and development costs), ``profit_per_unit`` (the article's "gross profit/loss
         per unit"), ``gross_profit`` (per unit x volume), ``net_profit`` (gross profit - development).
+
+        A margin or fees that leave a price at or below the cost are valid input, not an error: the
+        model reports them as a ``contribution_per_unit`` <= 0 (and :func:`.break_even_volume` as None).
         """
-        spec = self.channel_specs.get(name)
+        spec = self.channel_specs.get(name) if isinstance(name, str) else None
         if spec is None:
-            raise InputError(f"unknown channel; known: {', '.join(self.channel_specs)}",
-                             field="channel", value=name)
+            raise InputError(suggest(name, self.channel_specs, "channel"), field="channel", value=name)
         v = self.values
         p = f"channel.{name}."
         margin = v[p + "margin"]
@@ -388,29 +383,13 @@ def _total(values: Iterable[Number]) -> Number:
 
 
 def check_range(name: str, value: Number) -> str | None:
-    """Why ``value`` is out of range for parameter ``name``, or None when it is fine.
+    """Why ``value`` (a number or an array, checked elementwise) is out of range for parameter ``name``, or None.
 
-    Margins and rates lie in [0, 1); the volume and the development months are positive; every
-    other number (costs, quantities, times, counts, overhead) is >= 0. Arrays are checked elementwise.
+    The ranges are the product file's (:func:`.schema.parameter_range`): margins and rates in [0, 1),
+    the overhead in [0, 1], the MSRP, volume and development months positive, everything else >= 0;
+    always finite, never a bool or a string.
     """
-    leaf = name.rsplit(".", 1)[-1]
-    try:
-        x = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        return "must be a number"
-    if x.ndim == 0 and isinstance(value, bool):
-        return "must be a number"
-    if not np.all(np.isfinite(x)):
-        return "must be a finite number"
-    if leaf in ("margin", "rate"):
-        if np.any((x < 0) | (x >= 1)):
-            return "must lie in [0, 1)"
-    elif name in ("product.volume", "development.months"):
-        if np.any(x <= 0):
-            return "must be positive"
-    elif np.any(x < 0):
-        return "must not be negative"
-    return None
+    return parameter_range(name).problem(value)
 
 
 def parameter_names_for(

@@ -36,6 +36,7 @@ from article_kit.paths import DATA
 from .inputs import bolt_o_phones
 from .model import Number, Product
 from .scale import article_scale
+from .schema import read_text, suggest
 from .tables import Table, decimals_of, money, percent, round_half_up
 
 PRINTED = DATA / "hardware" / "printed_tables.csv"
@@ -51,6 +52,7 @@ TABLE_TITLES = {
     "text": "Figures quoted in the prose",
 }
 Key = tuple[str, str, str]
+COLUMNS = ("table", "row", "column", "printed", "step")
 _NUMBER = re.compile(r"^(-)?\$?([0-9][0-9,]*(?:\.[0-9]+)?)(k)?(/yr)?(%)?$")
 
 
@@ -58,7 +60,8 @@ _NUMBER = re.compile(r"^(-)?\$?([0-9][0-9,]*(?:\.[0-9]+)?)(k)?(/yr)?(%)?$")
 class PrintedCell:
     """One printed number: where it is (table, row, column), its text, its value and its precision.
 
-    ``value`` is None for a printed dash (a cell left empty on purpose); ``line`` is the CSV line.
+    ``value`` is None for a printed dash (a cell left empty on purpose); ``line`` is the CSV line of
+    ``file`` (the transcription it was read from).
     """
 
     table: str
@@ -68,6 +71,7 @@ class PrintedCell:
     value: Fraction | None
     step: Fraction
     line: int
+    file: Path = PRINTED
 
     @property
     def key(self) -> Key:
@@ -136,13 +140,13 @@ class Footing:
 
 def parse_printed(text: str) -> tuple[Fraction | None, Fraction]:
     """The value and precision of a printed cell: ``"-$4.95"`` -> (-4.95, 0.01), ``"37.5%"`` ->
-    (0.375, 0.001), ``"$60k/yr"`` -> (60000, 1000), ``"-"`` -> (None, 1). Raises ValueError otherwise."""
-    text = text.strip()
-    if text == "-":
+    (0.375, 0.001), ``"$60k/yr"`` -> (60000, 1000), ``"-"`` -> (None, 1). Raises InputError otherwise."""
+    m = _NUMBER.match(text.strip()) if isinstance(text, str) else None
+    if isinstance(text, str) and text.strip() == "-":
         return None, Fraction(1)
-    m = _NUMBER.match(text)
     if not m:
-        raise ValueError(f"not a printed number: {text!r}")
+        raise InputError("not a printed number ($1,234.56, -$4.95, 37.5%, $60k/yr, 0.05 or -)", field="printed",
+                         value=text)
     sign, digits, kilo, _, pct = m.groups()
     digits = digits.replace(",", "")
     places = len(digits.split(".")[1]) if "." in digits else 0
@@ -157,49 +161,65 @@ def parse_printed(text: str) -> tuple[Fraction | None, Fraction]:
 def printed_cells(path: str | Path = PRINTED) -> list[PrintedCell]:
     """Read the transcription of the printed tables (``table,row,column,printed,step``; ``#`` comments).
 
-    ``step`` overrides the precision read from the text (for the prose's "around $690k").
+    ``step`` overrides the precision read from the text (for the prose's "around $690k"). Each record
+    is one line (no quoted line breaks); every problem is an InputError at file:line and the field.
     """
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise InputError(f"cannot read printed tables: {err.strerror}", file=path) from None
+    text = read_text(path, "printed tables")
     lines = [(i + 1, s) for i, s in enumerate(text.splitlines()) if s.strip() and not s.startswith("#")]
     if not lines:
         raise InputError("no header row", file=path)
     header_line, header = lines[0]
-    fields = next(csv.reader([header]))
-    want = ["table", "row", "column", "printed", "step"]
-    if fields != want:
-        raise InputError(f"header must be {','.join(want)}", file=path, line=header_line, value=header)
+    names = _fields(path, header_line, header)
+    if names != list(COLUMNS):
+        missing = [c for c in COLUMNS if c not in names]
+        why = f"; missing {', '.join(missing)}" if missing else ""
+        raise InputError(f"header must be {','.join(COLUMNS)}{why}", file=path, line=header_line, value=header)
     out: list[PrintedCell] = []
     seen: set[Key] = set()
     for number, raw in lines[1:]:
-        row = next(csv.reader([raw]))
-        if len(row) != len(want):
-            raise InputError(f"needs {len(want)} fields", file=path, line=number, value=raw)
-        table, label, column, printed, step = row
-        if table not in TABLE_TITLES:
-            raise InputError(f"unknown table; known: {', '.join(TABLE_TITLES)}", file=path, line=number,
-                             field="table", value=table)
-        try:
-            value, precision = parse_printed(printed)
-        except ValueError:
-            raise InputError("not a printed number", file=path, line=number, field="printed",
-                             value=printed) from None
-        if step:
-            try:
-                precision = Fraction(step)
-            except ValueError:
-                raise InputError("not a number", file=path, line=number, field="step", value=step) from None
-            if precision <= 0:
-                raise InputError("must be positive", file=path, line=number, field="step", value=step)
-        cell = PrintedCell(table, label, column, printed, value, precision, number)
+        cell = _cell(path, number, _fields(path, number, raw))
         if cell.key in seen:
             raise InputError("duplicate cell", file=path, line=number, field="row", value=cell.key)
         seen.add(cell.key)
         out.append(cell)
     return out
+
+
+def _fields(path: Path, line: int, raw: str) -> list[str]:
+    """The comma-separated fields of one CSV line (quotes as in RFC 4180, strictly)."""
+    try:
+        return next(csv.reader([raw], strict=True))
+    except csv.Error as err:
+        raise InputError(f"not a CSV record: {err}", file=path, line=line, value=raw) from None
+
+
+def _cell(path: Path, line: int, row: list[str]) -> PrintedCell:
+    """One transcribed cell, every field checked."""
+    if len(row) != len(COLUMNS):
+        raise InputError(f"has {len(row)} fields; needs {len(COLUMNS)} fields: {','.join(COLUMNS)}", file=path,
+                         line=line, value=row)
+    table, label, column, printed, step = row
+    if table not in TABLE_TITLES:
+        raise InputError(suggest(table, TABLE_TITLES, "table"), file=path, line=line, field="table", value=table)
+    for name, text in (("row", label), ("column", column)):
+        if not text.strip():
+            raise InputError("must not be empty", file=path, line=line, field=name, value=text)
+    if table == "scale" and not re.fullmatch(r"[1-9][0-9]*", column):
+        raise InputError("a scale-table column is a volume in whole units", file=path, line=line, field="column",
+                         value=column)
+    try:
+        value, precision = parse_printed(printed)
+    except InputError as err:
+        raise InputError(err.reason, file=path, line=line, field="printed", value=printed) from None
+    if step:
+        try:
+            precision = Fraction(step)
+        except (ValueError, ZeroDivisionError):
+            raise InputError("not a number", file=path, line=line, field="step", value=step) from None
+        if precision <= 0:
+            raise InputError("must be positive", file=path, line=line, field="step", value=step)
+    return PrintedCell(table, label, column, printed, value, precision, line, path)
 
 
 def recomputed_cells(model: Product) -> dict[Key, Number | None]:
@@ -306,7 +326,7 @@ def audit(model: Product | None = None, cells: list[PrintedCell] | None = None) 
     out = []
     for cell in cells:
         if cell.key not in ours:
-            raise InputError("the model has no such cell", file=PRINTED, line=cell.line, field="row",
+            raise InputError("the model has no such cell", file=cell.file, line=cell.line, field="row",
                              value=cell.key)
         x = ours[cell.key]
         out.append(Comparison(cell, x, _same(cell, x)))
@@ -411,14 +431,14 @@ def footings(cells: list[PrintedCell] | None = None, model: Product | None = Non
     totals = {"development": "Product Development Cost", "bom": "BOM (at 5,000 units)",
               "cogs": "COGS (at 5,000 units)", "fixed": "COGS + Fixed (at 5,000 units)"}
     for table, total in totals.items():
-        parts = [x for x in rows[table] if x != total]
+        parts = [x for x in rows.get(table, []) if x != total]
         for column in ("Cost w/ Overhead", "Amortized Cost", "Extended Cost", "Cost"):
             add(table, column, total, parts, "sum of the printed lines")
     dev = Fraction(model.development_cost())
     for table in ("distribution", "scale"):
-        parts = [x for x in rows[table] if x not in ("Margin (off MSRP)", "Gross Profit/Loss Per Unit",
-                                                     "Gross Profit/Loss", "Net Profit/Loss")]
-        for column in cols[table]:
+        parts = [x for x in rows.get(table, []) if x not in ("Margin (off MSRP)", "Gross Profit/Loss Per Unit",
+                                                             "Gross Profit/Loss", "Net Profit/Loss")]
+        for column in cols.get(table, []):
             add(table, column, "Gross Profit/Loss Per Unit", parts, "price minus the printed costs")
             volume = Fraction(column) if table == "scale" else Fraction(model.volume)
             unit = p.get((table, "Gross Profit/Loss Per Unit", column))
@@ -444,12 +464,18 @@ def implied_unit_cost(cells: list[PrintedCell] | None = None, model: Product | N
     cells = printed_cells() if cells is None else cells
     model = bolt_o_phones(exact=True) if model is None else model
     p = {c.key: c.value for c in cells}
+
+    def printed(row: str, column: str) -> Fraction:
+        if p.get(("scale", row, column)) is None:
+            raise InputError("the transcription has no printed number for this scale-table cell", field="cells",
+                             value=("scale", row, column))
+        return p["scale", row, column]
     out = {}
-    for column in _order(cells, "column")["scale"]:
-        price = model.msrp * (1 - p["scale", "Margin (off MSRP)", column])
-        costs = sum(-p["scale", r, column] for r in ("Insurance", "Display/Placement Cost", "Marketing/Sales",
-                                                      "Load-in Cost"))
-        out[column] = float(price - costs - p["scale", "Gross Profit/Loss Per Unit", column])
+    for column in _order(cells, "column").get("scale", []):
+        price = model.msrp * (1 - printed("Margin (off MSRP)", column))
+        costs = sum(-printed(r, column) for r in ("Insurance", "Display/Placement Cost", "Marketing/Sales",
+                                                   "Load-in Cost"))
+        out[column] = float(price - costs - printed("Gross Profit/Loss Per Unit", column))
     return out
 
 

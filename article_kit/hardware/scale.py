@@ -18,11 +18,8 @@ import numpy as np
 
 from article_kit.errors import InputError
 
-from .model import Number, Product, check_range
-
-MODES = ("value", "factor")
-INTERPOLATIONS = ("log_linear", "step")
-
+from .model import Number, Product
+from .schema import FACTOR, POSITIVE, number, parameter_range
 
 @dataclass(frozen=True)
 class Curve:
@@ -64,11 +61,9 @@ def at_scale(model: Product, volume: Number) -> Product:
     """The model at another volume with every scale curve applied (``volume`` may be an array).
 
     Factors multiply the values of ``model`` itself, so pass the base (file) model, not one that is
-    already scaled.
+    already scaled. ``volume`` must be positive and finite.
     """
-    if model.scale is None:
-        raise InputError("the product file has no [scale] section", file=model.source, field="scale")
-    base = model.values
+    base = _scaled_base(model, volume)
     changes: dict[str, Number] = {"product.volume": volume}
     for curve in model.scale.curves:
         level = curve.at(model.scale.volumes, volume)
@@ -85,9 +80,7 @@ def article_scale(model: Product, volume: Number) -> Product:
     value, so amortised costs fall with the volume and nothing else changes. This is the model the
     audit compares the printed scale table with.
     """
-    if model.scale is None:
-        raise InputError("the product file has no [scale] section", file=model.source, field="scale")
-    base = model.values
+    base = _scaled_base(model, volume)
     changes: dict[str, Number] = {"product.volume": volume}
     for curve in model.scale.curves:
         if curve.source != "article" and curve.article_values is None:
@@ -98,6 +91,14 @@ def article_scale(model: Product, volume: Number) -> Product:
     return model.with_parameters(changes)
 
 
+def _scaled_base(model: Product, volume: Number) -> dict[str, Number]:
+    """The base values a scale curve applies to, once the model has a scale and ``volume`` is allowed."""
+    if model.scale is None:
+        raise InputError("the product file has no [scale] section", file=model.source, field="scale")
+    number(volume, "volume", POSITIVE)
+    return model.values
+
+
 def cost_stack(model: Product, volumes: Any, channel: str = "retail") -> dict[str, np.ndarray]:
     """Per-unit cost by component at each volume, under the scale model, for one channel.
 
@@ -105,8 +106,9 @@ def cost_stack(model: Product, volumes: Any, channel: str = "retail") -> dict[st
     amortised development cost, and each of the channel's fees. Their sum is the all-in cost of a
     unit sold through that channel.
     """
-    scaled = at_scale(model.as_float(), np.asarray(volumes, dtype=float))
-    n = np.asarray(volumes, dtype=float).shape
+    volumes = np.asarray(number(volumes, "volumes", POSITIVE), dtype=float)
+    scaled = at_scale(model.as_float(), volumes)
+    n = volumes.shape
     stack: dict[str, np.ndarray] = {"BOM": np.broadcast_to(scaled.bom_per_unit(), n).astype(float)}
     for line in model.cogs:
         stack[line.title] = np.broadcast_to(scaled.cogs_lines()[line.key], n).astype(float)
@@ -126,62 +128,44 @@ def scale_table(model: Product, channel: str = "retail") -> dict[float, dict[str
 
 
 def read_scale(reader: Any, model: Product) -> Scale | None:
-    """Check and build the optional ``[scale]`` section (called by the loader)."""
+    """Build the optional ``[scale]`` section (called by the loader).
+
+    The schema (:data:`.schema.PRODUCT`) has checked its keys and types; here: each curve's patterns
+    match parameters, no parameter is set by two curves, and every tier value fits the parameter it
+    sets (its range for ``mode = "value"``, a positive factor for ``"factor"``), one value per volume.
+    """
     raw = reader.raw.get("scale")
     if raw is None:
         return None
-    vols = raw.get("volumes")
-    if (not isinstance(vols, list) or len(vols) < 2 or not all(isinstance(x, (int,)) or hasattr(x, "denominator")
-                                                            for x in vols)
-            or any(float(x) <= 0 for x in vols) or any(float(b) <= float(a) for a, b in zip(vols, vols[1:]))):
-        raise reader.fail("needs 'volumes': at least two positive, increasing numbers", "scale",
-                          "scale.volumes", value=vols)
-    volumes = tuple(float(x) for x in vols)
+    volumes = tuple(float(x) for x in raw["volumes"])
     curves, owner = [], {}
-    for i, c in enumerate(raw.get("curve", [])):
-        where = "scale.curve"
-        pats, names = reader.parameters(model, c, where, "scale.curve.parameters", i)
-        mode = c.get("mode")
-        if mode not in MODES:
-            raise reader.fail(f"'mode' must be one of {', '.join(MODES)}", where, "scale.curve.mode",
-                              index=i, value=mode)
-        interp = c.get("interpolation", "log_linear")
-        if interp not in INTERPOLATIONS:
-            raise reader.fail(f"'interpolation' must be one of {', '.join(INTERPOLATIONS)}", where,
-                              "scale.curve.interpolation", index=i, value=interp)
-        ys = c.get("values")
-        if (not isinstance(ys, list) or len(ys) != len(volumes)
-                or not all(isinstance(y, (int,)) or hasattr(y, "denominator") for y in ys)
-                or isinstance(ys[0], bool)):
-            raise reader.fail(f"'values' must be {len(volumes)} numbers, one per volume", where,
-                              "scale.curve.values", index=i, value=ys)
+    for i, c in enumerate(raw["curve"]):
+        at = ("scale", "curve", i)
+        pats, names = reader.parameters(model, c, at, "scale.curve.parameters")
         for name in names:
             if name in owner:
-                raise reader.fail(f"parameter already set by scale curve {owner[name] + 1}", where,
-                                  "scale.curve.parameters", index=i, value=name)
+                raise reader.fail(f"parameter already set by scale curve {owner[name] + 1}", at + ("parameters",),
+                                  "scale.curve.parameters", value=name)
             owner[name] = i
-            for y in ys:
-                problem = check_range(name if mode == "value" else "factor", y)
-                if problem:
-                    raise reader.fail(problem, where, "scale.curve.values", index=i, value=float(y))
-        texts = [c.get(k) for k in ("source", "why")]
-        if not all(isinstance(t, str) and t for t in texts):
-            raise reader.fail("needs 'source' and 'why' (where the numbers come from)", where,
-                              "scale.curve.source", index=i, key="source")
-        printed = c.get("article_values")
-        if printed is not None:
-            if (not isinstance(printed, list) or len(printed) != len(volumes)
-                    or not all(not isinstance(y, bool) and (isinstance(y, int) or hasattr(y, "denominator"))
-                               for y in printed)):
-                raise reader.fail(f"'article_values' must be {len(volumes)} numbers, one per volume", where,
-                                  "scale.curve.article_values", index=i, key="article_values", value=printed)
-            for name in names:
-                for y in printed:
-                    problem = check_range(name if mode == "value" else "factor", y)
-                    if problem:
-                        raise reader.fail(problem, where, "scale.curve.article_values", index=i,
-                                          key="article_values", value=float(y))
-            printed = tuple(float(y) for y in printed)
-        curves.append(Curve(tuple(pats), tuple(names), mode, tuple(float(y) for y in ys), interp, *texts,
+        values = _tiers(reader, c, "values", len(volumes), names, at)
+        printed = None if c.get("article_values") is None else _tiers(reader, c, "article_values", len(volumes),
+                                                                         names, at)
+        curves.append(Curve(tuple(pats), tuple(names), c["mode"], values, c["interpolation"], c["source"], c["why"],
                             article_values=printed))
     return Scale(volumes, tuple(curves))
+
+
+def _tiers(reader: Any, curve: dict[str, Any], key: str, n: int, names: list[str], at: tuple) -> tuple[float, ...]:
+    """A curve's ``values`` or ``article_values``: ``n`` numbers, each allowed for every parameter it sets."""
+    ys = curve[key]
+    if len(ys) != n:
+        raise reader.fail(f"'{key}' must be {n} numbers, one per volume", at + (key,), f"scale.curve.{key}",
+                          value=[float(y) for y in ys])
+    for name in names:
+        allowed = parameter_range(name) if curve["mode"] == "value" else FACTOR
+        for j, y in enumerate(ys):
+            problem = allowed.problem(float(y))
+            if problem:
+                raise reader.fail(f"{problem} (a {curve['mode']} for {name})", at + (key, j), f"scale.curve.{key}",
+                                  value=float(y))
+    return tuple(float(y) for y in ys)

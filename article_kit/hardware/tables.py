@@ -11,21 +11,46 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
+from article_kit.errors import InputError
+
+
+def exact(x: Any, name: str) -> Fraction:
+    """``x`` as an exact Fraction (ints, floats, Fractions, numpy scalars); else an InputError naming ``name``."""
+    if type(x) is Fraction:
+        return x
+    if isinstance(x, (bool, str, bytes)):
+        raise InputError("must be a number", field=name, value=x)
+    try:
+        return Fraction(x)
+    except TypeError:
+        raise InputError("must be a number", field=name, value=x) from None
+    except (ValueError, OverflowError):
+        raise InputError("must be a finite number", field=name, value=x) from None
+
+
+def _step(step: Any) -> Fraction:
+    """A rounding step as a positive Fraction; else an InputError on ``step``."""
+    s = exact(step, "step")
+    if s <= 0:
+        raise InputError("must be positive", field="step", value=step)
+    return s
+
 
 def round_half_up(x: Any, step: Any = Fraction(1, 100)) -> Fraction:
     """``x`` rounded to a multiple of ``step``, halves away from zero, computed exactly.
 
     ``x`` may be a float (taken at its exact binary value), an int or a Fraction; the result is a
-    Fraction, so ``round_half_up(32.1625) == Fraction(3216, 100)``.
+    Fraction, so ``round_half_up(32.1625) == Fraction(3216, 100)``. ``step`` must be positive; NaN,
+    infinities, strings and bools are InputErrors.
     """
-    q = Fraction(x) / Fraction(step)
+    q = exact(x, "x") / _step(step)
     n = int(abs(q) + Fraction(1, 2))
     return (n if q >= 0 else -n) * Fraction(step)
 
 
 def decimals_of(step: Any) -> int:
     """Digits after the point needed to show multiples of ``step`` (0 for whole dollars or coarser)."""
-    step, d = Fraction(step), 0
+    step, d = _step(step), 0
     while step.denominator != 1 and d < 12:
         step, d = step * 10, d + 1
     return d
@@ -41,8 +66,8 @@ def money(x: Any, step: Any = Fraction(1, 100)) -> str:
 
 def percent(x: Any, step: Any = Fraction(1, 1000)) -> str:
     """A fraction as a percentage without trailing zeros: 0.375 -> ``37.5%``, 0.4 -> ``40%``."""
-    r = round_half_up(Fraction(x) * 100, Fraction(step) * 100)
-    text = f"{float(r):.{decimals_of(Fraction(step) * 100)}f}"
+    r = round_half_up(exact(x, "x") * 100, _step(step) * 100)
+    text = f"{float(r):.{decimals_of(_step(step) * 100)}f}"
     if "." in text:
         text = text.rstrip("0").rstrip(".")
     return text + "%"
@@ -63,13 +88,19 @@ class Table:
         for label, cells in rows:
             cells = tuple(cells)
             if len(cells) != len(columns):
-                raise ValueError(f"row {label!r} has {len(cells)} cells for {len(columns)} columns")
+                raise InputError(f"row {label!r} has {len(cells)} cells for {len(columns)} columns", field="rows",
+                                 value=cells)
             out.append((label, cells))
         return cls(title, tuple(columns), tuple(out))
 
     def cell(self, row: str, column: str) -> str:
-        """The text of one cell."""
+        """The text of one cell (an unknown row or column is an InputError naming it)."""
         labels = [r for r, _ in self.rows]
+        if row not in labels:
+            raise InputError(f"no such row in table {self.title!r}", field="row", value=row)
+        if column not in self.columns:
+            raise InputError(f"no such column in table {self.title!r}; columns: {', '.join(self.columns)}",
+                             field="column", value=column)
         return self.rows[labels.index(row)][1][self.columns.index(column)]
 
     def text(self) -> str:

@@ -18,7 +18,10 @@ import numpy as np
 
 from article_kit.errors import InputError
 
-from .model import Number, Product, check_range
+from .model import Number, Product
+from .schema import FACTOR, parameter_range, whole
+
+MAX_SAMPLES = 1_000_000
 
 
 @dataclass(frozen=True)
@@ -102,13 +105,15 @@ class MonteCarlo:
 def monte_carlo(model: Product, n: int = 20_000, rng: np.random.Generator | int = 0) -> MonteCarlo:
     """Draw ``n`` scenarios of all ``[[uncertainty]]`` inputs at once (triangular, mode at base).
 
-    ``rng`` is a numpy Generator or a seed for ``numpy.random.default_rng``; the same seed gives the
-    same samples.
+    ``rng`` is a numpy Generator or a seed (a whole number >= 0) for ``numpy.random.default_rng``; the
+    same seed gives the same samples. ``None`` is refused: it would give samples nobody can reproduce.
+    ``n`` is at most :data:`MAX_SAMPLES`, the batch evaluated in one vectorised pass (about a hundred
+    arrays of ``n`` floats); for more, combine runs with different seeds.
     """
-    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
-        raise InputError("the number of samples must be a positive integer", field="n", value=n)
+    n = whole(n, "n", 1, MAX_SAMPLES, reason="the number of samples must be a positive integer")
     specs = _specs(model)
-    rng = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
+    if not isinstance(rng, np.random.Generator):
+        rng = np.random.default_rng(whole(rng, "rng", 0, reason="a seed must be a numpy Generator or a whole number"))
     model = model.as_float()
     u = rng.random((len(specs), n))
     changes: dict[str, np.ndarray] = {}
@@ -142,32 +147,23 @@ def _specs(model: Product) -> tuple[Uncertain, ...]:
 
 
 def read_uncertainty(reader: Any, model: Product) -> tuple[Uncertain, ...]:
-    """Check and build the optional ``[[uncertainty]]`` entries (called by the loader)."""
+    """Build the optional ``[[uncertainty]]`` entries (called by the loader).
+
+    The schema has checked keys and types; here: the patterns match parameters, and for every
+    parameter an entry moves, ``[low, high]`` is allowed (the parameter's range for ``mode = "value"``,
+    positive factors for ``"factor"``) and contains the base (the file value, or the factor 1).
+    """
     out = []
-    for i, e in enumerate(reader.raw.get("uncertainty", [])):
-        where = "uncertainty"
-        label = e.get("label")
-        if not isinstance(label, str) or not label:
-            raise reader.fail("needs a 'label'", where, "uncertainty.label", index=i, key="label")
-        _, names = reader.parameters(model, e, where, "uncertainty.parameters", i)
-        mode = e.get("mode")
-        if mode not in ("value", "factor"):
-            raise reader.fail("'mode' must be 'value' or 'factor'", where, "uncertainty.mode", index=i,
-                              value=mode)
-        ends = []
-        for key in ("low", "high"):
-            x = e.get(key)
-            if isinstance(x, bool) or not (isinstance(x, int) or hasattr(x, "denominator")):
-                raise reader.fail(f"needs a number '{key}'", where, f"uncertainty.{key}", index=i, key=key,
-                                  value=x)
-            ends.append(float(x))
-        low, high = ends
+    for i, e in enumerate(reader.raw["uncertainty"]):
+        at = ("uncertainty", i)
+        _, names = reader.parameters(model, e, at, "uncertainty.parameters")
+        mode, low, high = e["mode"], float(e["low"]), float(e["high"])
         for name in names:
             base = 1.0 if mode == "factor" else float(model.values[name])
-            problem = check_range(name if mode == "value" else "factor", np.array([low, high]))
+            problem = (FACTOR if mode == "factor" else parameter_range(name)).problem(np.array([low, high]))
             if problem or not low <= base <= high:
                 raise reader.fail(problem or f"the range [{low:g}, {high:g}] must contain the base "
                                   f"{'factor 1' if mode == 'factor' else f'value {base:g} of {name}'}",
-                                  where, "uncertainty.low", index=i, key="low", value=[low, high])
-        out.append(Uncertain(label, tuple(names), mode, low, high))
+                                  at + ("low",), "uncertainty.low", value=[low, high])
+        out.append(Uncertain(e["label"], tuple(names), mode, low, high))
     return tuple(out)
