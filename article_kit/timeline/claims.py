@@ -24,10 +24,12 @@ from __future__ import annotations
 
 import math
 import textwrap
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 from article_kit.errors import InputError
-from article_kit.timeline.dates import DateFormatError, age_on, describe, parse_date
+from article_kit.timeline import checks
+from article_kit.timeline.dates import _age_on, _describe, describe, parse_cell, parse_date
 from article_kit.timeline.events import Event, by_key
 
 #: Days per unit for gap claims (Gregorian mean month and year).
@@ -49,6 +51,11 @@ class Claim:
         unit: the unit of a gap (see :data:`UNITS`).
         period: the period of a ``within`` claim, in a ``date`` cell's syntax (e.g. ``"1991-fall"``).
         reading: how the article's wording was turned into the bound.
+
+    A claim is checked as it is made (design decisions): the texts are ``str`` and ``key`` and ``a``
+    not empty; ``low`` and ``high`` are numbers (not bools, not NaN) with ``low <= high``, where
+    ``-inf`` and ``inf`` mean "no bound"; a ``within`` claim has a valid ``period`` and no ``b``,
+    ``low`` or ``high``, and the others no ``period``.
     """
 
     key: str
@@ -63,18 +70,37 @@ class Claim:
     reading: str = ""
 
     def __post_init__(self) -> None:
+        """Check the claim as it is made (see the class docstring of :class:`Claim` for the rules)."""
+        checks.text(self.key, "key", empty=False)
+        for name in ("text", "b", "unit", "period", "reading"):
+            checks.text(getattr(self, name), f"{self.key}.{name}")
+        checks.text(self.a, f"{self.key}.a", empty=False)
         if self.kind not in KINDS:
             raise InputError(f"unknown claim kind; valid: {', '.join(KINDS)}", field="kind", value=self.kind)
+        if self.kind == "within":
+            self._check_within()
+        else:
+            self._check_bound()
+
+    def _check_bound(self) -> None:
+        low = checks.number(self.low, f"{self.key}.low", infinite=True)
+        high = checks.number(self.high, f"{self.key}.high", infinite=True)
         if self.kind == "gap" and self.unit not in UNITS:
             raise InputError(f"unknown unit; valid: {', '.join(UNITS)}", field="unit", value=self.unit)
-        if self.kind in ("gap", "age") and (not self.b or self.low > self.high):
+        if not self.b.strip() or low > high:
             raise InputError(f"a {self.kind} claim needs events a and b and low <= high", field=self.key,
                              value=(self.a, self.b, self.low, self.high))
-        if self.kind == "within":
-            try:
-                parse_date(self.period)
-            except DateFormatError as exc:
-                raise InputError(str(exc), field="period", value=self.period) from None
+        if self.period:
+            raise InputError(f"a {self.kind} claim takes no period (only a within claim does)",
+                             field=f"{self.key}.period", value=self.period)
+
+    def _check_within(self) -> None:
+        parse_date(self.period, field="period")
+        unused = [name for name, default in (("b", ""), ("low", -math.inf), ("high", math.inf))
+                  if getattr(self, name) != default]
+        if unused:
+            raise InputError("a within claim takes one event and a period, no b, low or high",
+                             field=f"{self.key}.{unused[0]}", value=getattr(self, unused[0]))
 
     def expected(self) -> str:
         """The claim's bound in words, for the table."""
@@ -125,23 +151,31 @@ def _number(x: float) -> str:
     return f"{x:.1f}" if abs(x - round(x)) > 0.05 else f"{round(x)}"
 
 
-def check_claim(claim: Claim, events: dict[str, Event]) -> ClaimResult:
-    """Check one claim against events indexed by id (see the module docstring for the verdicts)."""
-    for name in ("a", "b") if claim.kind != "within" else ("a",):
-        key = getattr(claim, name)
-        if key not in events:
-            raise InputError("the claim names an event that is not in the data", field=f"{claim.key}.{name}",
-                             value=key)
-    a = events[claim.a]
+def _events(claim: Claim, events: Mapping[str, Event]) -> tuple[Event, Event | None]:
+    """The events a claim's ``a`` and ``b`` name (``b`` None for a within claim); an error naming the
+    first that ``events`` does not hold."""
+    try:
+        return events[claim.a], None if claim.kind == "within" else events[claim.b]
+    except KeyError:
+        name = "a" if claim.a not in events else "b"
+        raise InputError("the claim names an event that is not in the data", field=f"{claim.key}.{name}",
+                         value=getattr(claim, name)) from None
+
+
+def _check(claim: Claim, events: Mapping[str, Event]) -> ClaimResult:
+    """Check one (checked) claim against events indexed by id."""
+    a, b = _events(claim, events)
     if claim.kind == "within":
-        start, end, _ = parse_date(claim.period)
+        start, end, _ = parse_cell(claim.period)
         verdict = _verdict(a.start.toordinal(), a.end.toordinal(), start.toordinal(), end.toordinal())
-        return ClaimResult(claim, a.start.toordinal(), a.end.toordinal(), describe(a.start, a.end), verdict)
-    b = events[claim.b]
+        return ClaimResult(claim, a.start.toordinal(), a.end.toordinal(), _describe(a.start, a.end), verdict)
     if claim.kind == "age":
         if not a.is_point:
             raise InputError("an age claim needs a birth known to the day", field=f"{claim.key}.a", value=a.key)
-        low, high = age_on(a.start, b.start), age_on(a.start, b.end)
+        if b.start < a.start:
+            raise InputError(f"an age claim's event starts before the birth ({a.start.isoformat()})",
+                             field=f"{claim.key}.b", value=b.key)
+        low, high = _age_on(a.start, b.start), _age_on(a.start, b.end)
         found = f"{low}" if low == high else f"{low} to {high}"
         return ClaimResult(claim, low, high, found + " years old", _verdict(low, high, claim.low, claim.high))
     scale = UNITS[claim.unit]
@@ -151,14 +185,47 @@ def check_claim(claim: Claim, events: dict[str, Event]) -> ClaimResult:
     return ClaimResult(claim, low, high, found, _verdict(low, high, claim.low, claim.high))
 
 
+def check_claim(claim: Claim, events: Mapping[str, Event]) -> ClaimResult:
+    """Check one claim against events indexed by id (see the module docstring for the verdicts)."""
+    if not isinstance(events, Mapping):
+        raise InputError("expected the events indexed by id (see by_key)", field="events", value=events)
+    if not isinstance(claim, Claim):
+        raise InputError("expected a Claim", field="claim", value=claim)
+    for name in ("a",) if claim.kind == "within" else ("a", "b"):
+        key = getattr(claim, name)
+        if key in events and not isinstance(events[key], Event):
+            raise InputError("expected a timeline Event", field=f"events[{key!r}]", value=events[key])
+    return _check(claim, events)
+
+
 def check_claims(events: list[Event], claims: tuple[Claim, ...] | None = None) -> list[ClaimResult]:
     """Check every claim (default: :data:`ARTICLE_CLAIMS`) against the loaded events."""
     index = by_key(events)
-    return [check_claim(c, index) for c in (ARTICLE_CLAIMS if claims is None else claims)]
+    claims = ARTICLE_CLAIMS if claims is None else checks.sequence_of(claims, "claims", Claim, "Claim")
+    return [_check(c, index) for c in claims]
+
+
+def check_results(results: object, name: str = "results") -> list[ClaimResult]:
+    """``results`` as a list, checked: a sequence of :class:`ClaimResult` (what :func:`check_claims`
+    returns), each with finite ``low <= high`` and a known verdict (a result made by hand may not)."""
+    results = checks.sequence_of(results, name, ClaimResult, "ClaimResult (from check_claims)")
+    for i, r in enumerate(results):
+        if not isinstance(r.claim, Claim):
+            raise InputError("expected a Claim", field=f"{name}[{i}].claim", value=r.claim)
+        low = checks.number(r.low, f"{name}[{i}].low")
+        if checks.number(r.high, f"{name}[{i}].high") < low or r.verdict not in VERDICTS:
+            raise InputError(f"a result needs low <= high and a verdict of {', '.join(VERDICTS)}",
+                             field=f"{name}[{i}]", value=(r.low, r.high, r.verdict))
+    return results
 
 
 def claims_table(results: list[ClaimResult], width: int = 44) -> str:
-    """The results as a plain-text table: the claim, what the article says, what the data say, the verdict."""
+    """The results as a plain-text table: the claim, what the article says, what the data say, the verdict.
+
+    ``width`` is the width of the claim column in characters, a whole number >= 1.
+    """
+    checks.integer(width, "width", minimum=1)
+    results = check_results(results)
     rows = [("claim", "article says", "the data say", "verdict")]
     rows += [(r.claim.text, r.claim.expected(), r.found, r.verdict) for r in results]
     widths = [width] + [max(len(row[i]) for row in rows) for i in (1, 2, 3)]

@@ -10,15 +10,27 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from article_kit.errors import InputError
+from article_kit.timeline import checks
+
 KINDS = ("error", "misprint", "ambiguity", "undecidable", "design choice")
 
 
 @dataclass(frozen=True)
 class Erratum:
+    """One finding: its kind (one of :data:`KINDS`, checked), the article's words, what the record
+    says and what we do (non-empty texts)."""
+
     kind: str
     article: str  # the article's words
     finding: str  # what the record and the data say
     ours: str  # what the dataset and the checker do
+
+    def __post_init__(self) -> None:
+        if self.kind not in KINDS:
+            raise InputError(f"unknown erratum kind; valid: {', '.join(KINDS)}", field="kind", value=self.kind)
+        for name in ("article", "finding", "ours"):
+            checks.text(getattr(self, name), name, empty=False)
 
 
 ERRATA: tuple[Erratum, ...] = (

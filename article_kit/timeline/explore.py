@@ -12,37 +12,61 @@ from typing import Any
 
 from article_kit.controls import Panel
 from article_kit.errors import InputError
-from article_kit.timeline.events import LANES, Event, load
-from article_kit.timeline.figures import ZOOM, plot_timeline
+from article_kit.timeline import checks
+from article_kit.timeline.dates import MAX_YEAR, MIN_YEAR
+from article_kit.timeline.events import LANES, Event, check_events, check_lanes, load
+from article_kit.timeline.figures import ZOOM, DoesNotFit, plot_timeline
 
 #: Sizes tried in turn for a window, smallest first.
 SIZES = ("two_column", "two_column_tall", "page")
 
 
 def months(first: int = 1969, last: int = 1996) -> list[tuple[str, date]]:
-    """Every month from January ``first`` to December ``last`` as (label, first day)."""
+    """Every month from January ``first`` to December ``last`` as (label, first day); ``first <= last``."""
+    first = checks.integer(first, "first", minimum=MIN_YEAR, maximum=MAX_YEAR)
+    last = checks.integer(last, "last", minimum=MIN_YEAR, maximum=MAX_YEAR)
+    if last < first:
+        raise InputError(f"the last year comes before the first ({first})", field="last", value=last)
     return [(f"{date(y, m, 1):%b %Y}", date(y, m, 1)) for y in range(first, last + 1) for m in range(1, 13)]
 
 
 def month_end(day: date) -> date:
     """The last day of ``day``'s month."""
+    checks.day(day, "day")
+    if (day.year, day.month) == (MAX_YEAR, 12):
+        return date(MAX_YEAR, 12, 31)
     nxt = date(day.year + (day.month == 12), day.month % 12 + 1, 1)
     return nxt - timedelta(days=1)
 
 
 def in_window(events: list[Event], lanes: tuple[str, ...], start: date, end: date) -> list[Event]:
     """The events of ``lanes`` that overlap ``start`` .. ``end`` (what the panel draws)."""
+    events, lanes = check_events(events), check_lanes(lanes, empty=True)
+    start, end = checks.day(start, "start"), checks.day(end, "end")
     return [e for e in events if e.lane in lanes and e.end >= start and e.start <= end]
+
+
+def _window(window: object) -> tuple[date, date]:
+    """A (first month, last month) pair of dates as (its first day, the last day of the last month)."""
+    if not isinstance(window, (tuple, list)) or len(window) != 2:
+        raise InputError("expected a (first, last) pair of dates", field="window", value=window)
+    first, last = checks.day(window[0], "window[0]"), checks.day(window[1], "window[1]")
+    return date(first.year, first.month, 1), month_end(last)
 
 
 def draw_window(lanes: tuple[str, ...], window: tuple[date, date], events: list[Event] | None = None) -> Any:
     """The timeline of ``lanes`` from the first day of ``window[0]``'s month to the last of ``window[1]``'s,
-    at the smallest size that holds its labels; a message when nothing or too much is chosen."""
+    at the smallest size that holds its labels; a message when nothing or too much is chosen.
+
+    No lane, a window that runs backwards and labels that fit no size are a reader's choices in the
+    panel and get a note; anything else wrong (an unknown lane, a window that is not two dates) is
+    an :class:`~article_kit.errors.InputError`."""
     from article_kit.display import table
 
-    events = load() if events is None else events
-    lanes = tuple(lane for lane in LANES if lane in lanes)
-    start, end = window[0], month_end(window[1])
+    events = load() if events is None else check_events(events)
+    chosen = check_lanes(lanes, empty=True)
+    lanes = tuple(lane for lane in LANES if lane in chosen)
+    start, end = _window(window)
     if not lanes:
         return table(["note"], [["Choose at least one lane."]])
     if end <= start:
@@ -51,7 +75,7 @@ def draw_window(lanes: tuple[str, ...], window: tuple[date, date], events: list[
     for size in SIZES:
         try:
             return plot_timeline(shown, size=size, start=start, end=end, lanes=lanes)
-        except InputError:
+        except DoesNotFit:
             continue
     return table(["note"], [[f"{len(shown)} events do not fit a page at 6 pt: choose fewer lanes or a "
                              "shorter window."]])

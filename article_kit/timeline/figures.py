@@ -24,9 +24,10 @@ from matplotlib.textpath import TextToPath
 from article_kit import style
 from article_kit.errors import InputError
 from article_kit.export import register_figure
-from article_kit.timeline.claims import ClaimResult, check_claims
-from article_kit.timeline.dates import to_year
-from article_kit.timeline.events import LANES, Event, load
+from article_kit.timeline import checks
+from article_kit.timeline.claims import ClaimResult, check_claims, check_results
+from article_kit.timeline.dates import MAX_YEAR, to_year
+from article_kit.timeline.events import LANES, Event, check_events, check_lanes, load
 from article_kit.timeline.layout import assign_rows, label_spans, wrap_in_two
 
 #: Lane colours (Okabe-Ito), one per lane of :data:`~article_kit.timeline.events.LANES`.
@@ -49,6 +50,25 @@ _PAD_PT = 2.5        # between a marker and its label
 _GAP_PT = 9.0        # between one label's end and the next marker on a row
 _MIN_BAR_PT = 2.0    # narrowest bar drawn, so a month stays visible at a 30-year scale
 _LANE_GAP_ROWS = 0.5
+#: The largest label font accepted, in points: print labels, not headlines (a design decision that
+#: also bounds the search from ``font`` down to ``min_font`` in half points).
+MAX_FONT = 24.0
+
+
+class DoesNotFit(InputError):
+    """The labels do not fit the figure even at the smallest font: a larger size or fewer events helps."""
+
+
+def _fonts(font: object, min_font: object) -> tuple[float, float]:
+    """``font`` and ``min_font`` checked: numbers in (0, MAX_FONT] with ``min_font <= font``."""
+    font = checks.number(font, "font", minimum=0, above=True)
+    min_font = checks.number(min_font, "min_font", minimum=0, above=True)
+    if font > MAX_FONT:
+        raise InputError(f"expected a font of at most {MAX_FONT:g} pt", field="font", value=font)
+    if min_font > font:
+        raise InputError(f"the smallest font is larger than the font ({font:g} pt)", field="min_font",
+                         value=min_font)
+    return font, min_font
 
 
 def _text_width_pt(text: str, size: float) -> float:
@@ -66,21 +86,32 @@ def _window(events: Sequence[Event], start: date | None, end: date | None) -> tu
     return lo, hi
 
 
+def _year_step(span: float, most: float) -> int:
+    """The smallest step of 1, 2 or 5 times a power of ten years that gives at most ``most`` ticks
+    over ``span`` years (any span: a dataset may run over centuries)."""
+    power = 1
+    while True:
+        for s in (1, 2, 5):
+            if span / (s * power) <= most:
+                return s * power
+        power *= 10
+
+
 def _year_ticks(ax, lo: float, hi: float, width_in: float) -> None:
     """Year ticks at a step that leaves room for the labels; months as minor ticks on short spans."""
     span = hi - lo
     if span <= 4:
-        majors = [(y, m) for y in range(int(lo), int(hi) + 1) for m in (1, 7)]
+        years = range(int(lo), min(int(hi), MAX_YEAR) + 1)   # the axis may end on 1 January 10000
+        majors = [(y, m) for y in years for m in (1, 7)]
         ax.set_xticks([to_year(date(y, m, 1)) for y, m in majors],
                       [f"{date(y, m, 1):%b}\n{y}" if m == 1 else f"{date(y, m, 1):%b}" for y, m in majors])
-        ax.set_xticks([to_year(date(y, m, 1)) for y in range(int(lo), int(hi) + 1) for m in range(1, 13)],
-                      minor=True)
+        ax.set_xticks([to_year(date(y, m, 1)) for y in years for m in range(1, 13)], minor=True)
     else:
-        step = next(s for s in (1, 2, 5, 10) if span / s <= width_in * 2.2)
+        step = _year_step(span, width_in * 2.2)
         first = int(np.ceil(lo / step) * step)
         years = np.arange(first, hi, step)
         ax.set_xticks(years, [f"{y:.0f}" for y in years])
-        ax.set_xticks(np.arange(int(np.ceil(lo)), hi, 1.0), minor=True)
+        ax.set_xticks(np.arange(int(np.ceil(lo)), hi, max(1, step // 10)), minor=True)
     ax.set_xlim(lo, hi)
 
 
@@ -156,9 +187,19 @@ def plot_timeline(events: Sequence[Event] | None = None, size: str = "page", sta
     marker (on one line or wrapped on two) and the rows fit the height. At each size the rows of a
     lane are first kept in time order (read top to bottom), and packed tighter only if that does not
     fit. When even ``min_font`` does not fit, an :class:`InputError` says so rather than print
-    overlapping labels.
+    overlapping labels (a :class:`DoesNotFit`).
+
+    Checked: ``events`` a sequence of :class:`Event` with unique keys (it may be empty only with both
+    ``start`` and ``end``), ``start`` and ``end`` dates, ``lanes`` distinct known lane names, ``font``
+    and ``min_font`` numbers in (0, :data:`MAX_FONT`] with ``min_font <= font``, ``size`` a named size.
     """
-    events = list(load() if events is None else events)
+    events = check_events(load() if events is None else events)
+    lanes = check_lanes(lanes)
+    start = None if start is None else checks.day(start, "start")
+    end = None if end is None else checks.day(end, "end")
+    font, min_font = _fonts(font, min_font)
+    if not events and (start is None or end is None):
+        raise InputError("no events to draw: give at least one, or both start and end", field="events", value=events)
     unknown = sorted({e.lane for e in events} - set(lanes))
     if unknown:
         raise InputError(f"events in lanes that are not drawn; lanes: {', '.join(lanes)}", field="lanes",
@@ -182,7 +223,7 @@ def plot_timeline(events: Sequence[Event] | None = None, size: str = "page", sta
         if fits:
             break
         if size_pt <= min_font:
-            raise InputError(f"{len(shown)} labelled events do not fit a {size!r} figure at {min_font:g} pt "
+            raise DoesNotFit(f"{len(shown)} labelled events do not fit a {size!r} figure at {min_font:g} pt "
                              f"({total:g} rows); use a larger size or a shorter window", field="size", value=size)
         size_pt = max(min_font, size_pt - 0.5)
     per_pt = (hi - lo) / (ax_w * 72)
@@ -259,7 +300,11 @@ def plot_claims(results: Sequence[ClaimResult] | None = None, size: str = "two_c
     One panel per unit (days, months, years, age); an age is a whole number, so its bar and bracket
     cover the year of age from -0.4 to +0.4 around it. Every row carries its verdict in words.
     """
-    results = [r for r in (check_claims(load()) if results is None else results) if r.claim.kind != "within"]
+    results = check_claims(load()) if results is None else check_results(results)
+    results = [r for r in results if r.claim.kind != "within"]
+    if not results:
+        raise InputError("no gap or age claim to draw (within claims have no interval panel)", field="results",
+                         value=results)
     panels = [u for u in ("days", "weeks", "months", "years", "age") if any(_panel(r) == u for r in results)]
     rows = {u: [r for r in results if _panel(r) == u] for u in panels}
     fig, axes = style.figure(size, nrows=len(panels), ncols=1, squeeze=False,
@@ -321,6 +366,7 @@ def figure_article_column() -> Figure:
 
 def plot_zoom(size: str = "two_column_tall", lanes: Sequence[str] = LANES) -> Figure:
     """The zoom window of the issue, :data:`ZOOM`, with the events of ``lanes``."""
+    lanes = check_lanes(lanes)
     return plot_timeline([e for e in load() if e.lane in lanes], size=size, start=ZOOM[0], end=ZOOM[1],
                          lanes=lanes)
 

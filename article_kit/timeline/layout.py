@@ -10,6 +10,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from article_kit.errors import InputError
+from article_kit.timeline import checks
+
+#: The most rows one span may need: a label is one or two lines, and the bound keeps a mistaken
+#: height (say 10**9) from allocating rows without end (a design decision).
+MAX_HEIGHT = 1000
+
 
 def assign_rows(order: np.ndarray, lo: np.ndarray, hi: np.ndarray, heights: np.ndarray | None = None,
                 gap: float = 0.0, chronological: bool = False) -> np.ndarray:
@@ -20,14 +27,19 @@ def assign_rows(order: np.ndarray, lo: np.ndarray, hi: np.ndarray, heights: np.n
     there. With ``chronological``, a span may not go above the first row of the span placed before
     it, so that reading the rows from top to bottom follows ``order`` (at the cost of more rows).
     Returns the first row of each span, in input order; rows are numbered from 0 at the top.
+
+    Checked (an :class:`~article_kit.errors.InputError` naming the argument and element): ``order``,
+    ``lo`` and ``hi`` are 1-D finite numbers of one length with ``hi >= lo``; ``heights`` whole
+    numbers from 1 to :data:`MAX_HEIGHT` (a float such as 1.5 is refused, not truncated); ``gap`` a
+    finite number >= 0 (0 lets spans touch); ``chronological`` a bool.
     """
-    lo, hi, order = (np.asarray(v, dtype=float) for v in (lo, hi, order))
-    n = len(lo)
-    heights = np.ones(n, dtype=int) if heights is None else np.asarray(heights, dtype=int)
-    if not (lo.shape == hi.shape == order.shape == heights.shape) or lo.ndim != 1:
-        raise ValueError("order, lo, hi and heights must be 1-D arrays of one length")
-    if np.any(hi < lo) or np.any(heights < 1):
-        raise ValueError("a span ends before it starts, or needs fewer than one row")
+    order, lo, hi = (checks.numbers_1d(v, name) for v, name in ((order, "order"), (lo, "lo"), (hi, "hi")))
+    heights = np.ones(len(lo), dtype=int) if heights is None else checks.numbers_1d(heights, "heights", minimum=1,
+                                                                                     maximum=MAX_HEIGHT, whole=True)
+    n = checks.same_length(order=order, lo=lo, hi=hi, heights=heights)
+    _ordered(lo, hi)
+    gap = checks.number(gap, "gap", minimum=0)
+    chronological = checks.flag(chronological, "chronological")
     # every row taken so far, one entry per (span, row): its x-range and row number
     size = int(heights.sum())
     taken_lo, taken_hi, taken_row = np.empty(size), np.empty(size), np.empty(size, dtype=int)
@@ -51,6 +63,15 @@ def assign_rows(order: np.ndarray, lo: np.ndarray, hi: np.ndarray, heights: np.n
     return first
 
 
+def _ordered(lo: np.ndarray, hi: np.ndarray, names: tuple[str, str] = ("lo", "hi")) -> None:
+    """An error naming the first span whose end ``hi[i]`` comes before its start ``lo[i]``."""
+    backwards = np.flatnonzero(hi < lo)
+    if backwards.size:
+        i = int(backwards[0])
+        raise InputError(f"a span ends before it starts ({names[0]}[{i}] = {lo[i]:g})", field=f"{names[1]}[{i}]",
+                         value=float(hi[i]))
+
+
 def label_spans(x0: np.ndarray, x1: np.ndarray, widths: np.ndarray, pad: float,
                 xmin: float, xmax: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The span of marker plus label for each event, the side of its label and whether it fits.
@@ -59,8 +80,18 @@ def label_spans(x0: np.ndarray, x1: np.ndarray, widths: np.ndarray, pad: float,
     its left when the right would pass ``xmax`` and the left has room down to ``xmin``.
     Returns ``(lo, hi, right, fits)``: the occupied span, ``True`` where the label is on the right,
     and ``False`` where the label fits on neither side (it is then put where it overflows least).
+
+    Checked: ``x0``, ``x1`` and ``widths`` 1-D finite numbers of one length with ``x1 >= x0`` and
+    ``widths > 0`` (a label has a width); ``pad`` finite and >= 0; ``xmin < xmax``, both finite.
     """
-    x0, x1, widths = (np.asarray(v, dtype=float) for v in (x0, x1, widths))
+    x0, x1 = checks.numbers_1d(x0, "x0"), checks.numbers_1d(x1, "x1")
+    widths = checks.numbers_1d(widths, "widths", minimum=0, above=True)
+    checks.same_length(x0=x0, x1=x1, widths=widths)
+    _ordered(x0, x1, ("x0", "x1"))
+    pad = checks.number(pad, "pad", minimum=0)
+    xmin, xmax = checks.number(xmin, "xmin"), checks.number(xmax, "xmax")
+    if xmax <= xmin:
+        raise InputError(f"the axis ends before it starts (xmin = {xmin:g})", field="xmax", value=xmax)
     fits_right = x1 + pad + widths <= xmax
     fits_left = x0 - pad - widths >= xmin
     right = fits_right | (~fits_left & (xmax - x1 >= x0 - xmin))
@@ -71,6 +102,7 @@ def label_spans(x0: np.ndarray, x1: np.ndarray, widths: np.ndarray, pad: float,
 
 def wrap_in_two(text: str) -> tuple[str, str] | None:
     """Split a title at the space nearest its middle (``None`` for a single word)."""
+    checks.text(text, "text")
     spaces = [i for i, c in enumerate(text) if c == " "]
     if not spaces:
         return None

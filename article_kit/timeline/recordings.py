@@ -16,6 +16,7 @@ the log, stepping through the events three a second.
 """
 from __future__ import annotations
 
+from datetime import date
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -23,8 +24,10 @@ import numpy as np
 
 from article_kit import recording
 from article_kit.export import register_recording
+from article_kit.errors import InputError
+from article_kit.timeline import checks
 from article_kit.timeline.dates import to_year
-from article_kit.timeline.events import ARTICLE, LANES, Event, load
+from article_kit.timeline.events import ARTICLE, LANES, Event, check_events, load
 
 if TYPE_CHECKING:
     import rerun as rr
@@ -36,15 +39,21 @@ LANE_RGB: dict[str, tuple[int, int, int]] = {
 }
 
 
+#: The days a rerun timestamp (64-bit nanoseconds since 1970) can hold, the range of the ``date`` timeline.
+TIMESTAMP_DAYS: tuple[date, date] = (date(1677, 9, 22), date(2262, 4, 11))
+
 TIMELINE_VIEW = "The events along their dates (year), one lane per strand of the story"
 COUNT_VIEW = "Events so far per lane"
 LOG_VIEW = "Events, with their sources"
 
 
 def layout(events: list[Event]) -> rr.blueprint.Blueprint:
-    """The timeline's layout; the lanes view spans the years of ``events``."""
+    """The timeline's layout; the lanes view spans the years of ``events`` (at least one)."""
     import rerun.blueprint as rrb
 
+    events = check_events(events)
+    if not events:
+        raise InputError("expected at least one event to lay out", field="events", value=events)
     first = min(to_year(e.start) for e in events)
     last = max(to_year(e.end) for e in events)
     bounds = rrb.VisualBounds2D(x_range=[first - 0.5, last + 0.5], y_range=[-0.6, len(LANES) - 0.4])
@@ -57,13 +66,28 @@ def layout(events: list[Event]) -> rr.blueprint.Blueprint:
 
 def lane_slug(lane: str) -> str:
     """The entity-path name of a lane (``GNU/FSF`` -> ``gnu_fsf``)."""
+    checks.text(lane, "lane", empty=False)
     return lane.lower().replace("/", "_")
+
+
+def _check_timestamps(events: list[Event]) -> None:
+    """An error for the first event whose start a rerun timestamp cannot hold (NumPy would wrap it
+    around silently: 1500 would come out as 2084)."""
+    first, last = TIMESTAMP_DAYS
+    for i, e in enumerate(events):
+        if not first <= e.start <= last:
+            raise InputError(f"the 'date' timeline holds days from {first} to {last} (nanoseconds since 1970 "
+                             f"in 64 bits)", field=f"events[{i}].start", value=e.start)
 
 
 def log_events(rec: rr.RecordingStream, events: list[Event]) -> None:
     """Log the events, in time order, into an open recording stream ``rec``."""
     import rerun as rr
 
+    if not isinstance(rec, rr.RecordingStream):
+        raise InputError("expected an open rerun RecordingStream", field="rec", value=rec)
+    events = check_events(events)
+    _check_timestamps(events)
     rec.log("timeline", rr.Transform3D(scale=[1.0, -1.0, 1.0]), static=True)
     for lane in LANES:
         rec.log(f"count/{lane_slug(lane)}", rr.SeriesLines(names=lane, colors=[LANE_RGB[lane]]), static=True)
@@ -92,6 +116,10 @@ def log_events(rec: rr.RecordingStream, events: list[Event]) -> None:
                     caption=f"The events of the timeline appearing in order along their dates ({ARTICLE}).")
 def record_timeline(path: Path) -> Path:
     """Write the shipped dataset's recording to ``path`` (an ``.rrd`` file) and return the path."""
+    path = checks.path(path, "path")
+    if path.suffix != ".rrd":
+        raise InputError("a rerun recording is written to an .rrd file", field="path", value=str(path))
+    checks.folder(path.parent, "path")
     events = load()
     with recording.open_recording(path, application_id="article_kit/timeline", layout=layout(events)) as rec:
         log_events(rec, events)

@@ -11,6 +11,7 @@ import csv
 from datetime import date
 from pathlib import Path
 
+from article_kit.timeline import checks
 from article_kit.timeline.claims import ARTICLE_CLAIMS, Claim, ClaimResult, check_claim, check_claims
 from article_kit.timeline.events import COLUMNS, DEFAULT_PATH, by_key, load
 
@@ -30,7 +31,12 @@ def before_linux_1_0() -> list[ClaimResult]:
 def settle_following_week(folder: Path, request: date = date(1992, 12, 14),
                           account: date = date(1992, 12, 21)) -> tuple[ClaimResult, ClaimResult]:
     """Write a copy of the dataset whose request and account rows carry day dates (hypothetical), and
-    check "the following week" against the original and the copy: (before, after)."""
+    check "the following week" against the original and the copy: (before, after).
+
+    ``request`` and ``account`` are dates; an account before the request is allowed (the claim then
+    fails), since the point is to see what each choice of days would say."""
+    folder = checks.folder(folder, "folder")
+    request, account = checks.day(request, "request"), checks.day(account, "account")
     folder.mkdir(parents=True, exist_ok=True)
     copy = folder / "linux_timeline_days.csv"
     with DEFAULT_PATH.open(encoding="utf-8", newline="") as src:

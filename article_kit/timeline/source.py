@@ -5,7 +5,8 @@ from article_kit.display import Listing, source
 
 
 def checker_listing() -> Listing:
-    """:func:`~article_kit.timeline.claims.check_claim` and the verdict rule it applies."""
+    """The rule of :func:`~article_kit.timeline.claims.check_claim` (its ``_check``, after the argument
+    checks) and the verdict rule it applies."""
     from article_kit.timeline import claims
 
-    return source(claims._verdict, claims.check_claim)
+    return source(claims._verdict, claims._check)
