@@ -7,7 +7,11 @@ children's plays; a child without statistics means a uniformly random play; a ti
 final move is the one with the best win percentage. Only what cannot run as printed is repaired: it is
 Python 3, the end-of-game test happens after every ply (the printed indentation hides it inside the
 expansion branch), ``max_depth`` starts at zero, a playout budget can replace the clock, and what the
-article prints is kept in attributes (``move_stats``, ``games``, ``max_depth``).
+article prints is kept in attributes (``move_stats``, ``games``, ``max_depth``). Bad input is refused as
+in :class:`~article_kit.mcts.MonteCarlo`: the arguments by the same checks, a state in :meth:`update` by
+the board's ``check_state``, and ``get_play`` without a position or in a finished game is an InputError
+(the article returns None there). Inside the search the board's rules run unchecked (``unchecked()``),
+as the article's boards had no checks.
 
 For real work use :class:`article_kit.mcts.MonteCarlo`; :data:`article_kit.mcts.search.ARTICLE_FIXES`
 lists what it does differently.
@@ -15,13 +19,14 @@ lists what it does differently.
 from __future__ import annotations
 
 import datetime
-import random
 from collections.abc import Hashable
 from math import log, sqrt
 from typing import Any
 
 from article_kit.errors import InputError
-from article_kit.mcts.board import GameBoard
+from article_kit.mcts import checks
+from article_kit.mcts.board import GameBoard, checked_state
+from article_kit.mcts.search import check_budget, check_board, unchecked_rules
 
 Key = tuple[int, Hashable]
 
@@ -36,24 +41,24 @@ class ArticleMonteCarlo:
 
     def __init__(self, board: GameBoard, time: float | None = 30, playouts: int | None = None,
                  max_moves: int = 100, C: float = 1.4, seed: int | None = None) -> None:
-        if time is None and playouts is None:
-            raise InputError("give time or playouts", field="time/playouts", value=None)
-        self.board = board
+        time, playouts = check_budget(time, playouts)
+        self.board = check_board(board)
+        self.rules = unchecked_rules(board)
         self.states: list[Hashable] = []
         self.budget_time = None if time is None else datetime.timedelta(seconds=time)
         self.budget_playouts = playouts
-        self.max_moves = max_moves
-        self.C = C
+        self.max_moves = checks.count("max_moves", max_moves)
+        self.C = checks.real("C", C)
         self.wins: dict[Key, int] = {}
         self.plays: dict[Key, int] = {}
         self.max_depth = 0
         self.games = 0
-        self.rng = random.Random(seed)
+        self.rng = checks.rng("seed", seed)
         self.move_stats: list[tuple[float, int, int, Any]] = []
 
     def update(self, state: Hashable) -> None:
-        """Append the position the game has reached."""
-        self.states.append(state)
+        """Append the position the game has reached (checked by the board's ``check_state``)."""
+        self.states.append(checked_state(self.board, state))
 
     def _budget_left(self, started: datetime.datetime) -> bool:
         if self.budget_playouts is not None and self.games >= self.budget_playouts:
@@ -64,7 +69,7 @@ class ArticleMonteCarlo:
 
     def _children(self, position: Hashable, history: list[Hashable]) -> list[tuple[Any, Hashable]]:
         """Each legal play with the position it leads to (the design computes them all, every ply)."""
-        return [(play, self.board.next_state(position, play)) for play in self.board.legal_plays(history)]
+        return [(play, self.rules.next_state(position, play)) for play in self.rules.legal_plays(history)]
 
     def _choose(self, mover: int, children: list[tuple[Any, Hashable]]) -> tuple[Any, Hashable]:
         """UCB1 (parent count = sum of the children's plays) if every child has statistics, else random."""
@@ -83,11 +88,13 @@ class ArticleMonteCarlo:
     def get_play(self) -> Any:
         """Search until the budget is spent, then return the play with the best win percentage."""
         self.max_depth = 0
+        if not self.states:
+            raise InputError("no position yet: call update(board.start()) before searching", field="states", value=[])
         position = self.states[-1]
-        mover = self.board.current_player(position)
-        legal = self.board.legal_plays(list(self.states))
+        mover = self.rules.current_player(position)
+        legal = self.rules.legal_plays(list(self.states))
         if not legal:
-            return None
+            raise InputError("the game is over: there is no play to choose", field="state", value=position)
         if len(legal) == 1:
             return legal[0]
         self.games = 0
@@ -109,7 +116,8 @@ class ArticleMonteCarlo:
         """One playout: choose plays to the end (or ``max_moves``), add the first new position, back up."""
         history = list(self.states)
         position = history[-1]
-        mover = self.board.current_player(position)
+        rules = self.rules
+        mover = rules.current_player(position)
         touched: set[Key] = set()
         growing = True
         result = 0
@@ -123,8 +131,8 @@ class ArticleMonteCarlo:
                 self.wins[key] = 0
                 self.max_depth = max(self.max_depth, depth)
             touched.add(key)
-            mover = self.board.current_player(position)
-            result = self.board.winner(history)
+            mover = rules.current_player(position)
+            result = rules.winner(history)
             if result:
                 break
         for key in touched:

@@ -18,15 +18,21 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from numbers import Real
 
 import numpy as np
 
 from article_kit.errors import InputError
+from article_kit.mcts import checks
 
 
 def check_probabilities(probabilities: Sequence[float]) -> np.ndarray:
     """The arms' payout probabilities as an array, or an InputError naming the bad entry."""
-    p = np.asarray(probabilities, dtype=float)
+    try:
+        p = np.asarray(probabilities, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError("payout probabilities are numbers in [0, 1]", field="probabilities",
+                         value=probabilities) from None
     if p.ndim != 1 or p.size < 2:
         raise InputError("a bandit needs a list of at least two payout probabilities", field="probabilities",
                          value=list(np.atleast_1d(probabilities)))
@@ -59,6 +65,9 @@ class UCB1:
     C: float = float(np.sqrt(2))
     name: str = "UCB1"
 
+    def __post_init__(self) -> None:
+        checks.real("C", self.C)
+
     def choose(self, wins: np.ndarray, plays: np.ndarray, t: int, rng: np.random.Generator) -> np.ndarray:
         return np.argmax(ucb1_index(wins, plays, max(t, 1), self.C), axis=1)
 
@@ -71,7 +80,7 @@ class EpsilonGreedy:
     name: str = "epsilon-greedy"
 
     def __post_init__(self) -> None:
-        if not 0 <= self.epsilon <= 1:
+        if isinstance(self.epsilon, bool) or not isinstance(self.epsilon, Real) or not 0 <= self.epsilon <= 1:
             raise InputError("epsilon must lie in [0, 1]", field="epsilon", value=self.epsilon)
 
     def choose(self, wins: np.ndarray, plays: np.ndarray, t: int, rng: np.random.Generator) -> np.ndarray:
@@ -114,9 +123,9 @@ def simulate(policy: Policy, probabilities: Sequence[float], horizon: int, runs:
              rng: np.random.Generator) -> BanditRuns:
     """Run ``runs`` independent Bernoulli bandits for ``horizon`` pulls each under ``policy``."""
     p = check_probabilities(probabilities)
-    for name, v in (("horizon", horizon), ("runs", runs)):
-        if not (isinstance(v, (int, np.integer)) and v > 0):
-            raise InputError(f"{name} must be a positive integer", field=name, value=v)
+    horizon, runs = checks.count("horizon", horizon), checks.count("runs", runs)
+    if not isinstance(rng, np.random.Generator):
+        raise InputError("rng must be a numpy.random.Generator (np.random.default_rng(seed))", field="rng", value=rng)
     k = p.size
     wins = np.zeros((runs, k))
     plays = np.zeros((runs, k))

@@ -25,7 +25,21 @@ methods above, so a third-party board that implements just the article's interfa
   skip checking it).
 
 Our boards override them with bitboard code (tic-tac-toe and Reversi use the default ``expand``, built
-on their own ``next_state`` and ``position_info``).
+on their own unchecked ``next_state`` and their ``position_info``).
+
+Checking states (a design decision). A state handed in from outside is checked once, where it enters:
+``check_state(state)`` is each board's one validator (types, cells on the board, no stone on a stone,
+the counts and the player to move consistent with alternating play, no play after the game was won), and
+it is called by the board's five public methods (on ``state``, or on the last state of ``state_history``:
+the rules only look at that one) and by every ``update(state)`` of the searches and players. A state is
+*valid* when it can arise by legal play from ``start()``, as far as a few bit operations can tell; its
+numbers must be Python ints (not bools, floats or numpy integers, which wrap at 64 bits where the
+bitboard code shifts further, and would make equal positions differ in type). Inside
+a search every state is derived from a checked one by legal plays, so the searches call the speed hooks
+and ``unchecked()``, the same rules without the checks; the hooks do not check their input, and a
+``rollout`` is bounded by the board's number of cells even for a state that slipped through. A board
+without ``check_state`` (a third-party one with just the article's methods) gets :func:`checked_state`'s
+minimal check: the state must be hashable.
 """
 from __future__ import annotations
 
@@ -77,22 +91,67 @@ class Board:
     def winner(self, state_history: Sequence[State]) -> int:
         raise NotImplementedError
 
+    def check_state(self, state: Any, field: str = "state") -> State:
+        """``state`` if it is a valid state of this game, else an InputError naming ``field`` (here: hashable)."""
+        return _hashable(state, field)
+
+    def unchecked(self) -> GameBoard:
+        """The article's five methods without the state check, for states derived from a checked one."""
+        return self
+
     def rollout(self, state_history: Sequence[State], rng: random.Random, max_moves: int) -> int:
         """Winner of a uniformly random playout from the last state (0 if cut off after ``max_moves``)."""
-        return generic_rollout(self, state_history, rng, max_moves)
+        return generic_rollout(self.unchecked(), state_history, rng, max_moves)
 
     def position_info(self, state_history: Sequence[State]) -> tuple[int, list[Play], Play | None]:
         """``(winner, legal plays, winning play)``; the last two are ``[]`` and ``None`` once the game is over."""
-        return generic_position_info(self, state_history)
+        return generic_position_info(self.unchecked(), state_history)
 
     def expand(self, state_history: Sequence[State], play: Play) -> tuple[State, int, int, Sequence[Play], Play | None]:
         """``(state, player to move, winner, legal plays, winning play)`` after the legal ``play``."""
-        state = self.next_state(state_history[-1], play)
-        return (state, self.current_player(state), *self.position_info([*state_history, state]))
+        rules = self.unchecked()
+        state = rules.next_state(state_history[-1], play)
+        return (state, rules.current_player(state), *self.position_info([*state_history, state]))
 
     def render(self, state: State) -> str:
         """A small text picture of ``state`` (for notebooks and error messages)."""
         return repr(state)
+
+
+class Unchecked:
+    """The article's five methods of a board whose public methods check their states, without the checks:
+    ``start`` and the board's ``_current_player``, ``_next_state``, ``_legal_plays`` and ``_winner``."""
+
+    __slots__ = ("start", "current_player", "next_state", "legal_plays", "winner")
+
+    def __init__(self, board: Any) -> None:
+        self.start = board.start
+        self.current_player = board._current_player
+        self.next_state = board._next_state
+        self.legal_plays = board._legal_plays
+        self.winner = board._winner
+
+
+def _hashable(state: Any, field: str) -> State:
+    try:
+        hash(state)
+    except TypeError:
+        raise InputError("a state must be hashable (e.g. a tuple, not a list)", field=field, value=state) from None
+    return state
+
+
+def checked_state(board: Any, state: Any, field: str = "state") -> State:
+    """``board.check_state(state)`` if the board has that validator, else the minimal check (hashable)."""
+    check = getattr(board, "check_state", None)
+    return check(state, field) if callable(check) else _hashable(state, field)
+
+
+def last_state(board: Any, state_history: Any) -> State:
+    """The last state of ``state_history`` (a non-empty list or tuple of states), checked by ``board``."""
+    if not isinstance(state_history, (list, tuple)) or not state_history:
+        raise InputError("state_history must be a non-empty list of states (the game so far)",
+                         field="state_history", value=state_history)
+    return board.check_state(state_history[-1], "state_history[-1]")
 
 
 def no_legal_plays_error(board: object, state: State) -> InputError:

@@ -4,6 +4,12 @@ Layout (the usual one for Connect Four engines): column ``c`` owns bits ``7c .. 
 up and bit ``7c+6`` is an always-empty guard, so shifting a stone by 1 (vertical), 7 (horizontal), 6 and
 8 (diagonals) never wraps into a neighbouring column. A state is ``(stones of player 1, stones of
 player 2)``; the player to move follows from the number of stones (player 1 starts).
+
+:meth:`ConnectFour.check_state` is the one validator of states from outside (see :mod:`.board` for where
+it is called): two Python ints >= 0, no bit outside the 42 cells (guard bits included), no stone on a
+stone, every column filled from the bottom up (gravity), player 1 with as many stones as player 2 or one
+more, at most one player with four in a row, and that player the last to move with a stone of that last
+move in the four (so the game did not go on after it was won).
 """
 from __future__ import annotations
 
@@ -11,7 +17,7 @@ import random
 from collections.abc import Sequence
 
 from article_kit.errors import InputError
-from article_kit.mcts.board import TIE, Board
+from article_kit.mcts.board import TIE, Board, Unchecked, last_state
 
 WIDTH, HEIGHT = 7, 6
 H1 = HEIGHT + 1
@@ -125,6 +131,13 @@ def spread(stones: int) -> int:
 
 _SPREAD_BY_TOP = (0,) + SPREAD  # indexed by 1 + bit index, as the rollout's column tops are; 0 for guards
 
+_ROLLOUT_BLOCKS = 8 * CELLS
+"""Most blocks of 48 random bytes one rollout may draw. A valid position has a free cell whenever the
+playout goes on, so each byte places a stone with probability at least 36/256: needing more than 336
+blocks (16,128 bytes) for at most 42 stones does not happen (the chance is below 1e-1000), while a state
+whose columns are all full before its stone count says so (one that slipped past the checks) would
+otherwise draw forever."""
+
 _TOP_ROW = sum(TOPS)
 _LEGAL: dict[int, tuple[int, ...]] = {
     full: tuple(c for c in range(WIDTH) if not full & TOPS[c])
@@ -141,26 +154,65 @@ class ConnectFour(Board):
     def start(self) -> C4State:
         return (0, 0)
 
-    def current_player(self, state: C4State) -> int:
-        return 1 + ((state[0] | state[1]).bit_count() & 1)
-
-    def next_state(self, state: C4State, play: int) -> C4State:
+    def check_state(self, state: object, field: str = "state") -> C4State:
+        """``state`` if it can arise by legal play (see the module's docstring), else an InputError naming
+        ``field`` and saying what is wrong."""
+        if not (type(state) is tuple and len(state) == 2 and all(_is_bitboard(v) for v in state)):
+            raise InputError("a Connect Four state is a tuple (stones of player 1, stones of player 2) of two "
+                             "Python ints >= 0 (bitboards)", field=field, value=state)
         a, b = state
         mask = a | b
-        if not isinstance(play, int) or not 0 <= play < WIDTH or mask & TOPS[play]:
+        if mask & ~BOARD:
+            raise InputError(f"bit(s) {_bits(mask & ~BOARD)} lie outside the 7x6 board (column c owns bits 7c to "
+                             "7c+5; bit 7c+6 is its always-empty guard)", field=field, value=state)
+        if a & b:
+            raise InputError(f"both players have a stone on bit(s) {_bits(a & b)}", field=field, value=state)
+        floating = (mask + BOTTOM) & mask
+        if floating:
+            raise InputError(f"a stone floats in column {(floating.bit_length() - 1) // H1}: stones fill a column "
+                             "from the bottom up", field=field, value=state)
+        _check_turns(a, b, field, state)
+        return state
+
+    def unchecked(self) -> Unchecked:
+        """The five methods without :meth:`check_state` (what the searches call inside a playout)."""
+        return Unchecked(self)
+
+    def current_player(self, state: C4State) -> int:
+        return self._current_player(self.check_state(state))
+
+    def next_state(self, state: C4State, play: int) -> C4State:
+        """The state after ``play``; a finished game, like a full column, has no legal play."""
+        if self._winner([self.check_state(state)]):
+            raise InputError("not a legal Connect Four play: the game is over", field="play", value=play)
+        return self._next_state(state, play)
+
+    def legal_plays(self, state_history: Sequence[C4State]) -> list[int]:
+        return self._legal_plays([last_state(self, state_history)])
+
+    def winner(self, state_history: Sequence[C4State]) -> int:
+        return self._winner([last_state(self, state_history)])
+
+    def _current_player(self, state: C4State) -> int:
+        return 1 + ((state[0] | state[1]).bit_count() & 1)
+
+    def _next_state(self, state: C4State, play: int) -> C4State:
+        a, b = state
+        mask = a | b
+        if type(play) is not int or not 0 <= play < WIDTH or mask & TOPS[play]:
             raise InputError("not a legal Connect Four play (a non-full column 0..6)", field="play", value=play)
         stone = (mask + (1 << play * H1)) & ~mask & BOARD
         if mask.bit_count() & 1:
             return (a, b | stone)
         return (a | stone, b)
 
-    def legal_plays(self, state_history: Sequence[C4State]) -> list[int]:
-        if self.winner(state_history):
+    def _legal_plays(self, state_history: Sequence[C4State]) -> list[int]:
+        if self._winner(state_history):
             return []
         mask = state_history[-1][0] | state_history[-1][1]
         return list(_LEGAL[mask & _TOP_ROW])
 
-    def winner(self, state_history: Sequence[C4State]) -> int:
+    def _winner(self, state_history: Sequence[C4State]) -> int:
         a, b = state_history[-1]
         if has_four(a):
             return 1
@@ -220,7 +272,8 @@ class ConnectFour(Board):
         ``byte % 7`` (uniform), and a draw is skipped if its byte is 252 or more or its column is full,
         which is the same as drawing uniformly among the non-full columns. Both players' stones are kept
         in the four-lane layout of :data:`SPREAD`, so a stone is one OR and the test for four in a row in
-        any direction is one shift-and test.
+        any direction is one shift-and test. The state is not checked (see :mod:`.board`), but the playout
+        is bounded: after :data:`_ROLLOUT_BLOCKS` blocks of random bytes it is an InputError.
         """
         a, b = state_history[-1]
         mask = a | b
@@ -238,7 +291,7 @@ class ConnectFour(Board):
         # bit length of that column's share of mask + BOTTOM; the eighth "column" is always 0, i.e. full
         tops = list(map(int.bit_length, map((mask + BOTTOM).__and__, _COLUMNS)))
         cell, columns, draw = _SPREAD_BY_TOP, _COLUMN_OF_BYTE, rng.randbytes
-        while True:
+        for _ in range(_ROLLOUT_BLOCKS):
             for c in draw(48).translate(columns):
                 t = tops[c]
                 stone = cell[t]
@@ -253,9 +306,12 @@ class ConnectFour(Board):
                 if n == end:
                     return TIE if n == CELLS else 0
                 mover, other = other, mover
+        raise InputError(f"the random playout found no free cell for {_ROLLOUT_BLOCKS * 48} random columns: not a "
+                         "position reached by legal play (use check_state)", field="state_history[-1]",
+                         value=state_history[-1])
 
     def render(self, state: C4State) -> str:
-        a, b = state
+        a, b = self.check_state(state)
         rows = []
         for r in range(HEIGHT - 1, -1, -1):
             row = ""
@@ -267,9 +323,41 @@ class ConnectFour(Board):
 
     def from_plays(self, plays: Sequence[int]) -> C4State:
         """The state after playing the given columns from the empty board (e.g. ``[3, 3, 4]``)."""
+        if not isinstance(plays, (list, tuple, range)):
+            raise InputError("plays must be a list of column numbers 0..6", field="plays", value=plays)
         state = self.start()
         for play in plays:
-            if self.winner([state]):
+            if self._winner([state]):
                 raise InputError("the game is already over", field="plays", value=list(plays))
-            state = self.next_state(state, play)
+            state = self._next_state(state, play)
         return state
+
+
+def _is_bitboard(value: object) -> bool:
+    return type(value) is int and value >= 0
+
+
+def _bits(mask: int) -> list[int]:
+    """The indices of the set bits of ``mask`` (for error messages)."""
+    return [i for i in range(mask.bit_length()) if mask >> i & 1]
+
+
+def _check_turns(a: int, b: int, field: str, state: C4State) -> None:
+    """Alternating play from player 1: the stone counts, and a four only for the last mover, made by a
+    stone that is on top of its column (their last stone; else the game went on after the win)."""
+    na, nb = a.bit_count(), b.bit_count()
+    if na - nb not in (0, 1):
+        raise InputError(f"player 1 has {na} stones and player 2 has {nb}: player 1 moves first and the players "
+                         "alternate, so player 1 has as many stones as player 2 or one more", field=field, value=state)
+    fours = [p for p, stones in ((1, a), (2, b)) if has_four(stones)]
+    if len(fours) == 2:
+        raise InputError("both players have four in a row: the game ends at the first", field=field, value=state)
+    if not fours:
+        return
+    winner, stones = (1, a) if fours == [1] else (2, b)
+    last = 1 if na > nb else 2
+    mask = a | b
+    tops = stones & ~(mask >> 1)  # the winner's stones with no stone above them
+    if winner != last or not any(not has_four(stones & ~(1 << i)) for i in _bits(tops)):
+        raise InputError(f"player {winner} has four in a row but the game went on after it", field=field,
+                         value=state)

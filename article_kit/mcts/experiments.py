@@ -10,11 +10,13 @@ from __future__ import annotations
 
 from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass
+from numbers import Real
 from typing import Any
 
 import numpy as np
 
 from article_kit.errors import InputError
+from article_kit.mcts import checks
 from article_kit.mcts.board import GameBoard
 from article_kit.mcts.search import MonteCarlo, Node
 
@@ -95,10 +97,16 @@ class RootHistory:
     chosen: Play
 
 
+def check_every(playouts: int, every: int) -> None:
+    """A sampling interval: ``playouts`` a positive integer and ``every`` one no larger than it."""
+    playouts = checks.count("playouts", playouts)
+    if checks.count("every", every) > playouts:
+        raise InputError(f"every must be no larger than playouts ({playouts})", field="every", value=every)
+
+
 def root_history(board: GameBoard, state: Hashable, playouts: int, every: int, seed: int, **options: Any) -> RootHistory:
     """Search ``state`` for ``playouts`` playouts, sampling the root moves every ``every`` playouts."""
-    if not (isinstance(every, int) and 0 < every <= playouts):
-        raise InputError("every must be a positive integer no larger than playouts", field="every", value=every)
+    check_every(playouts, every)
     ai = MonteCarlo(board, playouts=playouts, seed=seed, **options)
     ai.update(state)
     root = ai._ensure_root()
@@ -163,10 +171,11 @@ def wilson(successes: float, n: int, z: float = 1.96) -> tuple[float, float]:
 
     ``successes`` may be fractional (a draw counts half a win in a score).
     """
-    if not (isinstance(n, int) and n > 0):
+    if isinstance(n, bool) or not isinstance(n, int) or n <= 0:
         raise InputError("a proportion needs a positive whole number of trials", field="n", value=n)
-    if not 0 <= successes <= n:
+    if isinstance(successes, bool) or not isinstance(successes, Real) or not 0 <= successes <= n:
         raise InputError(f"successes must lie between 0 and n = {n}", field="successes", value=successes)
+    checks.real("z", z, positive=True)
     p = successes / n
     denom = 1 + z * z / n
     centre = (p + z * z / (2 * n)) / denom

@@ -22,8 +22,9 @@ from article_kit import style
 from article_kit.controls import Panel, _live_kernel
 from article_kit.display import table
 from article_kit.errors import InputError
+from article_kit.mcts import checks
 from article_kit.mcts.connect_four import HEIGHT, H1, WIDTH, ConnectFour
-from article_kit.mcts.experiments import DRAW_OR_LOSE, FORCED_BLOCK_PLAYS, tree_records, wilson
+from article_kit.mcts.experiments import DRAW_OR_LOSE, FORCED_BLOCK_PLAYS, check_every, tree_records, wilson
 from article_kit.mcts.figures import PHASE_POSITION, PLAYER_COLORS, _layout
 from article_kit.mcts.match import GAMES, Match, stats_text
 from article_kit.mcts.players import FlatMonteCarlo, PerfectPlayer, flat, mcts, tournament
@@ -59,6 +60,8 @@ def search_root(position: str, method: str = "UCT", playouts: int = 200, C: floa
         raise InputError(f"unknown position; valid: {'; '.join(POSITIONS)}", field="position", value=position)
     if method not in METHODS:
         raise InputError(f"unknown method; valid: {', '.join(METHODS)}", field="method", value=method)
+    checks.real("C", C)  # checked for both methods, though flat Monte Carlo has no use for them
+    checks.flag("solver", solver)
     board, state = POSITIONS[position]
     if method == "UCT":
         ai = MonteCarlo(board, playouts=playouts, C=C, solver=solver, seed=seed)
@@ -116,6 +119,7 @@ def match_curve(method: str = "UCT", playouts: int = 300, C: float = 1.4, solver
     ``playouts``: ``[(budget, losses, games), ...]``."""
     if method not in METHODS:
         raise InputError(f"unknown method; valid: {', '.join(METHODS)}", field="method", value=method)
+    playouts = checks.count("playouts", playouts)
     out = []
     for n in [b for b in MATCH_BUDGETS if b <= playouts] or [playouts]:
         player = mcts(playouts=n, C=C, solver=solver) if method == "UCT" else flat(n)
@@ -220,10 +224,12 @@ class GameWidget:
                  seed: int = 0) -> None:
         import ipywidgets as w
 
-        if game not in GAMES:
+        if not isinstance(game, str) or game not in GAMES:
             raise InputError(f"unknown game; valid: {', '.join(GAMES)}", field="game", value=game)
+        if playouts is not None:
+            checks.count("playouts", playouts)
         self.game = game
-        self.seed = seed
+        self.seed = checks.count("seed", seed, minimum=0)
         budgets = [10, 30, 100, 300, 1000, 3000]
         default = GAMES[game][1] if playouts is None else playouts
         if default not in budgets:
@@ -317,6 +323,7 @@ class GameWidget:
 def tree_frames(playouts: int = 120, every: int = 4, seed: int = 0) -> list[tuple]:
     """Snapshots of a plain UCT search (no solver) of the empty tic-tac-toe board: the tree records
     after every ``every`` playouts."""
+    check_every(playouts, every)
     board = TicTacToe()
     ai = MonteCarlo(board, playouts=playouts, seed=seed, solver=False)
     ai.update(board.start())
@@ -333,6 +340,7 @@ def tree_growth(playouts: int = 120, every: int = 6, seed: int = 0, fps: float =
     moves circles, O's squares) sized by its visits, placed where it sits in the final tree."""
     from article_kit.animate import animation
 
+    checks.real("fps", fps, positive=True)
     frames = tree_frames(playouts, every, seed)
     final = frames[-1]
     pos = _layout(final)

@@ -195,7 +195,11 @@ def _new_node(I, Fl, row, a, b, mover, play, solver):
 
 @_jit
 def _rollout(a, b, max_moves, mt, pos):
-    """``ConnectFour.rollout``: 48 random bytes at a time, byte ``v < 252`` is column ``v % 7``, else none."""
+    """``ConnectFour.rollout``: 48 random bytes at a time, byte ``v < 252`` is column ``v % 7``, else none.
+
+    Bounded whatever the stones: the column heights count only stones stacked from the bottom, so there
+    are at least ``CELLS - n`` free cells and the playout reaches ``end`` (states are checked in ``update``).
+    """
     if _has_four(a):
         return 1
     if _has_four(b):
@@ -390,10 +394,13 @@ class FastMonteCarlo:
     ``tree_size``) and ``last_search``, and from the same seed the same moves and statistics.
 
     ``board`` must be a :class:`~article_kit.mcts.connect_four.ConnectFour`. With a time budget the clock is
-    read every ``CHUNK`` playouts (the readable search reads it after every playout).
+    read every ``CHUNK`` playouts (the readable search reads it after every playout). The arguments are
+    checked by :class:`~article_kit.mcts.search.MonteCarlo`'s own checks, states by
+    ``ConnectFour.check_state`` in :meth:`update`: the compiled kernel trusts both.
     """
 
     CHUNK = 64
+    BLOCK = 1 << 20
 
     def __init__(
         self,
@@ -411,11 +418,11 @@ class FastMonteCarlo:
             raise InputError("the compiled search plays Connect Four only; use MonteCarlo for other boards",
                              field="board", value=type(board).__name__)
         # the readable class checks every argument with the same messages
-        MonteCarlo(board, time=time, playouts=playouts, max_moves=max_moves, C=C, final=final)
+        checked = MonteCarlo(board, time=time, playouts=playouts, max_moves=max_moves, C=C, seed=seed, final=final,
+                             reuse_tree=reuse_tree, solver=solver)
         self.board = board
-        self.time, self.playouts, self.max_moves, self.C = time, playouts, max_moves, float(C)
-        self.rng = seed if isinstance(seed, random.Random) else random.Random(seed)
-        self.final, self.reuse_tree, self.solver = final, reuse_tree, solver
+        self.time, self.playouts, self.max_moves, self.C = checked.time, checked.playouts, checked.max_moves, checked.C
+        self.rng, self.final, self.reuse_tree, self.solver = checked.rng, final, reuse_tree, solver
         self.states: list[Hashable] = []
         self.max_depth = 0
         self.last_search: SearchResult | None = None
@@ -426,14 +433,16 @@ class FastMonteCarlo:
 
     # -- bookkeeping ---------------------------------------------------------------------------------
     def update(self, state: Hashable) -> None:
-        """Append ``state`` to the game history; keep the matching subtree if the tree is reused."""
+        """Append ``state`` to the game history (checked by ``ConnectFour.check_state``: the kernel trusts
+        it); keep the matching subtree if the tree is reused."""
+        state = self.board.check_state(state)
         root, I = self._root, self._I
         self.states.append(state)
         self._root = -1
         if root >= 0 and self.reuse_tree:
             for j in range(I[root, _NCHILD]):
                 child = I[root, _CHILD + j]
-                if (I[child, _A], I[child, _B]) == tuple(state):
+                if (I[child, _A], I[child, _B]) == state:
                     I[child, _PLAY] = -1
                     self._root = child
                     break
@@ -492,10 +501,12 @@ class FastMonteCarlo:
         if (n_legal > 1 or I[root, _NCHILD]) and not solved:
             version, words, gauss = self.rng.getstate()
             mt, pos = np.array(words[:624], np.int64), np.array(words[624:], np.int64)
-            if deadline is None:
+            if deadline is None:  # in blocks of at most BLOCK playouts, so the arrays grow with the tree
                 stop = max(budget, n_legal)
-                self._reserve(stop)
-                runs = self._run(runs, stop, mt, pos)
+                while runs < stop and not (self.solver and self._I[self._root, _SOLVED] != 0):
+                    block = min(stop, runs + self.BLOCK)
+                    self._reserve(block - runs)
+                    runs = self._run(runs, block, mt, pos)
             else:
                 while not (self.solver and self._I[self._root, _SOLVED] != 0):
                     if runs >= n_legal and ((budget is not None and runs >= budget)
@@ -522,8 +533,9 @@ class FastMonteCarlo:
         return play
 
     def _run(self, runs: int, stop: int, mt: np.ndarray, pos: np.ndarray) -> int:
-        return int(_search(self._I, self._F, self._root, runs, stop, self.C, self.max_moves, self.solver,
-                           mt, pos, self._meta))
+        # no game is longer than CELLS plies, so a larger max_moves acts as _MAX_PATH (and fits an int64)
+        return int(_search(self._I, self._F, self._root, runs, stop, self.C, min(self.max_moves, _MAX_PATH),
+                           self.solver, mt, pos, self._meta))
 
     def _solved(self, row: int) -> int | None:
         s = int(self._I[row, _SOLVED])

@@ -17,6 +17,7 @@ from matplotlib.ticker import FuncFormatter
 
 from article_kit import style
 from article_kit.errors import InputError
+from article_kit.mcts import checks
 from article_kit.export import register_figure
 from article_kit.mcts import bandit
 from article_kit.mcts.article_port import ArticleMonteCarlo
@@ -56,6 +57,7 @@ def bandit_runs(horizon: int = 10_000, runs: int = 200, seed: int = 1,
                 arms: Sequence[float] = BANDIT_ARMS) -> list[bandit.BanditRuns]:
     """UCB1, epsilon-greedy (0.1) and uniform play on the same arms (same seed for each policy)."""
     policies = (bandit.UCB1(), bandit.EpsilonGreedy(0.1), bandit.Uniform())
+    seed = checks.count("seed", seed, minimum=0)
     return [bandit.simulate(p, arms, horizon, runs, np.random.default_rng(seed)) for p in policies]
 
 

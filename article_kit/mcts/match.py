@@ -46,9 +46,9 @@ class Match:
 
     def __init__(self, game: str = "connect4", playouts: int | None = None, human: int = 1, C: float = 1.4,
                  solver: bool = True, seed: int = 0) -> None:
-        if game not in GAMES:
+        if not isinstance(game, str) or game not in GAMES:
             raise InputError(f"unknown game; valid: {', '.join(GAMES)}", field="game", value=game)
-        if human not in (1, 2):
+        if type(human) is not int or human not in (1, 2):
             raise InputError("the person plays side 1 (X, first) or 2 (O)", field="human", value=human)
         board_class, default = GAMES[game]
         self.game = game

@@ -8,7 +8,6 @@ factories, and :func:`mcts` builds one for a configured :class:`MonteCarlo`.
 from __future__ import annotations
 
 import functools
-import random
 from collections.abc import Callable, Hashable
 from dataclasses import dataclass, field
 from typing import Any, Protocol
@@ -17,9 +16,10 @@ import numpy as np
 from tqdm.auto import tqdm
 
 from article_kit.errors import InputError
-from article_kit.mcts.board import TIE, GameBoard, generic_rollout, no_legal_plays_error
-from article_kit.mcts.connect_four import BOARD, BOTTOM, H1, WIDTH, ConnectFour, winning_cells
-from article_kit.mcts.search import MonteCarlo
+from article_kit.mcts import checks
+from article_kit.mcts.board import TIE, GameBoard, checked_state, generic_rollout, no_legal_plays_error
+from article_kit.mcts.connect_four import BOARD, BOTTOM, H1, ConnectFour, winning_cells
+from article_kit.mcts.search import MonteCarlo, check_board, unchecked_rules
 
 Play = Any
 
@@ -37,12 +37,13 @@ class _HistoryPlayer:
     """Shared bookkeeping: the game history, like the article's ``MonteCarlo.states``."""
 
     def __init__(self, board: GameBoard, seed: int | None = None) -> None:
-        self.board = board
-        self.rng = random.Random(seed)
+        self.board = check_board(board)
+        self.rng = checks.rng("seed", seed)
         self.states: list[Hashable] = []
 
     def update(self, state: Hashable) -> None:
-        self.states.append(state)
+        """Append ``state`` (checked by the board's ``check_state``) to the game history."""
+        self.states.append(checked_state(self.board, state))
 
     def _legal(self) -> list[Play]:
         if not self.states:
@@ -68,21 +69,26 @@ def negamax_value(board: GameBoard, state: Hashable) -> int:
     """Exact game value for the player to move: +1 win, 0 draw, -1 loss (memoised full-depth search).
 
     Only for small games whose rules depend on the last state alone (tic-tac-toe: 5,478 positions).
+    ``state`` is checked once by the board; the search below it runs on the unchecked rules.
     """
-    key = (type(board), state)
+    return _negamax(type(board), unchecked_rules(board), checked_state(board, state))
+
+
+def _negamax(kind: type, rules: GameBoard, state: Hashable) -> int:
+    key = (kind, state)
     value = _NEGAMAX.get(key)
     if value is not None:
         return value
-    outcome = board.winner([state])
-    me = board.current_player(state)
+    outcome = rules.winner([state])
+    me = rules.current_player(state)
     if outcome:
         value = 0 if outcome == TIE else (1 if outcome == me else -1)
     else:
         best = -2
-        for play in board.legal_plays([state]):
-            child = board.next_state(state, play)
-            v = negamax_value(board, child)
-            best = max(best, v if board.current_player(child) == me else -v)
+        for play in rules.legal_plays([state]):
+            child = rules.next_state(state, play)
+            v = _negamax(kind, rules, child)
+            best = max(best, v if rules.current_player(child) == me else -v)
             if best == 1:
                 break
         value = best
@@ -150,25 +156,25 @@ class FlatMonteCarlo(_HistoryPlayer):
     """
 
     def __init__(self, board: GameBoard, playouts: int = 100, seed: int | None = None, max_moves: int = 100) -> None:
-        if not (isinstance(playouts, int) and playouts > 0):
-            raise InputError("playouts must be a positive integer", field="playouts", value=playouts)
         super().__init__(board, seed)
-        self.playouts = playouts
-        self.max_moves = max_moves
+        self.playouts = checks.count("playouts", playouts)
+        self.max_moves = checks.count("max_moves", max_moves)
         self.stats: dict[Play, tuple[float, int]] = {}  # play -> (wins, plays) of the last search
 
     def get_play(self) -> Play:
         legal = self._legal()
         state = self.states[-1]
         me = self.board.current_player(state)
+        rules = unchecked_rules(self.board)
         rollout = getattr(self.board, "rollout", None)
         wins = dict.fromkeys(legal, 0.0)
         plays = dict.fromkeys(legal, 0)
+        after = {play: [*self.states, rules.next_state(state, play)] for play in legal}
         for k in range(max(self.playouts, len(legal))):
             play = legal[k % len(legal)]
-            history = [*self.states, self.board.next_state(state, play)]
+            history = after[play]
             outcome = (rollout(history, self.rng, self.max_moves) if rollout is not None
-                       else generic_rollout(self.board, history, self.rng, self.max_moves))
+                       else generic_rollout(rules, history, self.rng, self.max_moves))
             wins[play] += 1.0 if outcome == me else (0.5 if outcome in (0, TIE) else 0.0)
             plays[play] += 1
         self.stats = {p: (wins[p], plays[p]) for p in legal}
@@ -177,7 +183,7 @@ class FlatMonteCarlo(_HistoryPlayer):
 
 def flat(playouts: int) -> PlayerFactory:
     """A factory for :class:`FlatMonteCarlo` players with ``playouts`` random games per move."""
-    return functools.partial(FlatMonteCarlo, playouts=playouts)
+    return functools.partial(FlatMonteCarlo, playouts=checks.count("playouts", playouts))
 
 
 def mcts(**options: Any) -> PlayerFactory:
@@ -196,11 +202,14 @@ class GameRecord:
 
 
 def _seeds(seed: int, n: int) -> list[int]:
-    return [int(s) for s in np.random.SeedSequence(seed).generate_state(n)]
+    """``n`` seeds derived from ``seed`` (an int >= 0, checked: numpy refuses negative entropy)."""
+    return [int(s) for s in np.random.SeedSequence(checks.count("seed", seed, minimum=0)).generate_state(n)]
 
 
 def play(board: GameBoard, player1: PlayerFactory, player2: PlayerFactory, seed: int, max_plies: int = 1000) -> GameRecord:
     """Play one game; each player gets its own seed derived from ``seed``. Illegal plays are InputErrors."""
+    check_board(board)
+    checks.count("max_plies", max_plies)
     s1, s2 = _seeds(seed, 2)
     players = {1: player1(board, seed=s1), 2: player2(board, seed=s2)}
     state = board.start()
@@ -256,8 +265,9 @@ def tournament(
     desc: str = "games",
 ) -> TournamentResult:
     """Play ``games`` seeded games of A against B (A moves first in even games if ``swap``)."""
-    if not (isinstance(games, int) and games > 0):
-        raise InputError("games must be a positive integer", field="games", value=games)
+    games = checks.count("games", games)
+    checks.flag("swap", swap)
+    checks.flag("progress", progress)
     seeds = _seeds(seed, games)
     outcomes, firsts = [], []
     for g in tqdm(range(games), desc=desc, disable=not progress, leave=False):

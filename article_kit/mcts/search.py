@@ -28,8 +28,9 @@ from dataclasses import dataclass
 from typing import Any, Literal
 
 from article_kit.errors import InputError
-from article_kit.mcts.board import (TIE, GameBoard, generic_expand, generic_position_info, generic_rollout,
-                                   no_legal_plays_error)
+from article_kit.mcts import checks
+from article_kit.mcts.board import (TIE, GameBoard, checked_state, generic_expand, generic_position_info,
+                                   generic_rollout, no_legal_plays_error)
 
 Play = Any
 FinalChoice = Literal["visits", "win_rate"]
@@ -74,6 +75,31 @@ ARTICLE_FIXES: tuple[tuple[str, str], ...] = (
      "call of the board's `expand` hook, and the random phase runs on its bitboard `rollout` hook."),
 )
 """(problem in the article's listings, what :class:`MonteCarlo` does instead)."""
+
+
+def check_budget(time: object, playouts: object) -> tuple[float | None, int | None]:
+    """The thinking budget: seconds (finite, > 0) and/or playouts (a whole number >= 1), at least one given."""
+    if time is None and playouts is None:
+        raise InputError("give a thinking budget: time (seconds) or playouts (simulations per move)",
+                         field="time/playouts", value=None)
+    return (None if time is None else checks.real("time", time, positive=True),
+            None if playouts is None else checks.count("playouts", playouts))
+
+
+def check_board(board: object) -> GameBoard:
+    """``board`` if it has the article's five methods, else an InputError naming the missing ones."""
+    missing = [m for m in ("start", "current_player", "next_state", "legal_plays", "winner")
+               if not callable(getattr(board, m, None))]
+    if missing:
+        raise InputError(f"the board lacks the article's method(s) {', '.join(missing)}", field="board",
+                         value=type(board).__name__)
+    return board
+
+
+def unchecked_rules(board: GameBoard) -> GameBoard:
+    """The board's five methods without their state checks (``board.unchecked()``), or the board itself."""
+    unchecked = getattr(board, "unchecked", None)
+    return unchecked() if callable(unchecked) else board
 
 
 class Node:
@@ -167,10 +193,14 @@ class MonteCarlo:
         max_moves: at most this many plies per simulation (the article's ``max_moves``); a cut-off
             playout counts as a draw.
         C: exploration constant of UCB1 (the article's ``C``; sqrt(2) is UCB1's theoretical value).
-        seed: int seed or a ``random.Random`` for the expansion order and the random playouts.
+        seed: None, an int >= 0 or a ``random.Random`` for the expansion order and the random playouts.
         final: how the move is chosen at the end: "visits" (most played, default) or "win_rate" (article).
         reuse_tree: keep the subtree of the position actually reached after each move.
         solver: prove wins, losses and draws and back the proofs up (MCTS-solver).
+
+    Every argument is checked here, once (:mod:`.checks`: no bools for numbers, no NaN or inf, counts
+    >= 1, switches exactly True or False); a bad one is an InputError naming it. States are checked by
+    the board where they enter, in :meth:`update`.
     """
 
     def __init__(
@@ -185,45 +215,32 @@ class MonteCarlo:
         reuse_tree: bool = True,
         solver: bool = True,
     ) -> None:
-        if time is None and playouts is None:
-            raise InputError("give a thinking budget: time (seconds) or playouts (simulations per move)",
-                             field="time/playouts", value=None)
-        if time is not None and not (isinstance(time, (int, float)) and time > 0 and math.isfinite(time)):
-            raise InputError("time must be a positive number of seconds", field="time", value=time)
-        if playouts is not None and not (isinstance(playouts, int) and not isinstance(playouts, bool) and playouts > 0):
-            raise InputError("playouts must be a positive integer", field="playouts", value=playouts)
-        if not (isinstance(max_moves, int) and max_moves > 0):
-            raise InputError("max_moves must be a positive integer", field="max_moves", value=max_moves)
-        if not (isinstance(C, (int, float)) and C >= 0 and math.isfinite(C)):
-            raise InputError("C must be a finite number >= 0", field="C", value=C)
+        self.time, self.playouts = check_budget(time, playouts)
+        self.max_moves = checks.count("max_moves", max_moves)
+        self.C = checks.real("C", C)
+        self.rng = checks.rng("seed", seed)
         if final not in ("visits", "win_rate"):
             raise InputError("final must be 'visits' or 'win_rate'", field="final", value=final)
-        missing = [m for m in ("start", "current_player", "next_state", "legal_plays", "winner")
-                   if not callable(getattr(board, m, None))]
-        if missing:
-            raise InputError(f"the board lacks the article's method(s) {', '.join(missing)}", field="board",
-                             value=type(board).__name__)
-        self.board = board
-        self.time = time
-        self.playouts = playouts
-        self.max_moves = max_moves
-        self.C = float(C)
-        self.rng = seed if isinstance(seed, random.Random) else random.Random(seed)
         self.final = final
-        self.reuse_tree = reuse_tree
-        self.solver = solver
+        self.reuse_tree = checks.flag("reuse_tree", reuse_tree)
+        self.solver = checks.flag("solver", solver)
+        self.board = check_board(board)
         self.states: list[Hashable] = []
         self.root: Node | None = None
         self.max_depth = 0
         self.last_search: SearchResult | None = None
         self.last_path: list[Node] = []
-        self._rollout = getattr(board, "rollout", None) or (lambda h, r, m: generic_rollout(board, h, r, m))
-        self._info = getattr(board, "position_info", None) or (lambda h: generic_position_info(board, h))
-        self._expand = getattr(board, "expand", None) or (lambda h, p: generic_expand(board, h, p))
+        rules = unchecked_rules(board)
+        self._rollout = getattr(board, "rollout", None) or (lambda h, r, m: generic_rollout(rules, h, r, m))
+        self._info = getattr(board, "position_info", None) or (lambda h: generic_position_info(rules, h))
+        self._expand = getattr(board, "expand", None) or (lambda h, p: generic_expand(rules, h, p))
+        self._current_player = rules.current_player
 
     # -- bookkeeping (article: __init__ / update) -------------------------------------------------
     def update(self, state: Hashable) -> None:
-        """Append ``state`` to the game history; keep the matching subtree if the tree is reused."""
+        """Append ``state`` to the game history (checked by the board's ``check_state``: this is where a
+        state enters the search); keep the matching subtree if the tree is reused."""
+        state = checked_state(self.board, state)
         root = self.root
         self.states.append(state)
         self.root = None
@@ -235,7 +252,7 @@ class MonteCarlo:
                     break
 
     def _make_node(self, play: Play, state: Hashable, mover: int, history: list[Hashable]) -> Node:
-        node = Node(play, state, mover, self.board.current_player(state))
+        node = Node(play, state, mover, self._current_player(state))
         outcome, legal, win = self._info(history)
         if outcome:
             node.solved = outcome

@@ -14,6 +14,7 @@ from functools import reduce
 from operator import xor
 
 from article_kit.errors import InputError
+from article_kit.mcts.board import Unchecked, last_state
 from article_kit.mcts.experiments import wilson
 from article_kit.mcts.players import PerfectPlayer, flat, mcts, tournament
 from article_kit.mcts.search import MonteCarlo
@@ -26,33 +27,66 @@ NimState = tuple[tuple[int, ...], int]
 class Nim:
     """Nim, normal play: take one or more objects from one heap; whoever takes the last object wins.
 
-    A play is ``(heap index, how many to take)``. Only the article's five methods: the search falls
-    back on its generic rollout, expansion and winning-play check for any such board.
+    A play is ``(heap index, how many to take)``. The article's five methods, which check the state
+    they are given (:meth:`check_state`), and the same five unchecked (:meth:`unchecked`) for the search;
+    no speed hook: the search falls back on its generic rollout, expansion and winning-play check.
     """
 
     def __init__(self, heaps: Sequence[int] = (3, 4, 5)) -> None:
-        if not heaps or any(not isinstance(h, int) or h < 0 for h in heaps):
-            raise InputError("heaps are whole numbers >= 0", field="heaps", value=heaps)
+        if (not isinstance(heaps, (list, tuple)) or not heaps
+                or any(type(h) is not int or h < 0 for h in heaps)):
+            raise InputError("heaps are a non-empty list of whole numbers >= 0", field="heaps", value=heaps)
         self.heaps = tuple(heaps)
 
     def start(self) -> NimState:
         return (self.heaps, 1)
 
+    def check_state(self, state: object, field: str = "state") -> NimState:
+        """``state`` if it can arise by legal play: ``(heaps, player)`` with as many heaps as the start, each
+        a Python int from 0 to its starting size (heaps only shrink), and a player 1 or 2. Whose turn it
+        is cannot be checked (a play takes any number of objects)."""
+        if not (type(state) is tuple and len(state) == 2 and type(state[0]) is tuple):
+            raise InputError("a Nim state is a tuple (tuple of heap sizes, player to move)", field=field, value=state)
+        heaps, player = state
+        if len(heaps) != len(self.heaps) or any(type(h) is not int or not 0 <= h <= s for h, s in zip(heaps, self.heaps)):
+            raise InputError(f"the heaps are {len(self.heaps)} whole numbers, each from 0 to its starting size "
+                             f"{self.heaps}", field=field, value=state)
+        if type(player) is not int or player not in (1, 2):
+            raise InputError(f"there is no player {player!r}: the player to move is 1 or 2", field=field, value=state)
+        return state
+
+    def unchecked(self) -> Unchecked:
+        """The five methods without :meth:`check_state` (what the search calls inside a playout)."""
+        return Unchecked(self)
+
     def current_player(self, state: NimState) -> int:
-        return state[1]
+        return self.check_state(state)[1]
 
     def next_state(self, state: NimState, play: tuple[int, int]) -> NimState:
-        heaps, player = state
-        i, take = play
-        if not (0 <= i < len(heaps) and 1 <= take <= heaps[i]):
-            raise InputError("not a legal Nim play (heap index, 1..heap size)", field="play", value=play)
-        return (heaps[:i] + (heaps[i] - take,) + heaps[i + 1:], 3 - player)
+        return self._next_state(self.check_state(state), play)
 
     def legal_plays(self, state_history: Sequence[NimState]) -> list[tuple[int, int]]:
+        return self._legal_plays([last_state(self, state_history)])
+
+    def winner(self, state_history: Sequence[NimState]) -> int:
+        return self._winner([last_state(self, state_history)])
+
+    def _current_player(self, state: NimState) -> int:
+        return state[1]
+
+    def _next_state(self, state: NimState, play: tuple[int, int]) -> NimState:
+        heaps, player = state
+        if not (type(play) is tuple and len(play) == 2 and all(type(v) is int for v in play)
+                and 0 <= play[0] < len(heaps) and 1 <= play[1] <= heaps[play[0]]):
+            raise InputError("not a legal Nim play (heap index, 1..heap size)", field="play", value=play)
+        i, take = play
+        return (heaps[:i] + (heaps[i] - take,) + heaps[i + 1:], 3 - player)
+
+    def _legal_plays(self, state_history: Sequence[NimState]) -> list[tuple[int, int]]:
         heaps, _ = state_history[-1]
         return [(i, take) for i, h in enumerate(heaps) for take in range(1, h + 1)]
 
-    def winner(self, state_history: Sequence[NimState]) -> int:
+    def _winner(self, state_history: Sequence[NimState]) -> int:
         heaps, player = state_history[-1]
         return 0 if any(heaps) else 3 - player  # the player who just took the last object
 

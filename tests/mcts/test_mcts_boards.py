@@ -4,9 +4,11 @@ from collections import Counter
 
 import pytest
 
+from article_kit.errors import InputError
 from article_kit.mcts import TIE, ConnectFour, Reversi, TicTacToe
 from article_kit.mcts.board import generic_expand, generic_position_info, generic_rollout
 from article_kit.mcts.connect_four import LINES_THROUGH, SPREAD, has_four, spread
+from article_kit.mcts.reversi import legal_mask
 
 
 def _random_histories(board, games, seed):
@@ -89,14 +91,9 @@ def test_connect_four_detects_all_four_directions():
 
 def test_connect_four_full_board_is_a_tie():
     board = ConnectFour()
-    # columns filled in the order 0,1,0,1,... pairs shifted so nobody gets four
-    order = [c for pair in ((0, 1), (2, 3), (4, 5)) for _ in range(3) for c in pair * 2][:36] + [6] * 6
-    state = board.start()
-    for c in order:
-        state = board.next_state(state, c)
-    assert board.winner([state]) in (TIE, 1, 2)
     tied = [h for h in _random_histories(board, 2000, seed=11) if board.winner(h) == TIE]
     assert tied and all((h[-1][0] | h[-1][1]).bit_count() == 42 for h in tied)
+    assert board.legal_plays(tied[0]) == [] and board.position_info(tied[0]) == (TIE, [], None)
 
 
 @pytest.mark.parametrize("board", [TicTacToe(), ConnectFour(), Reversi()], ids=["tictactoe", "connect_four", "reversi"])
@@ -140,14 +137,16 @@ def test_reversi_agrees_with_openspiel():
 
 def test_reversi_passes_when_a_side_cannot_move():
     board = Reversi()
-    # black a1, white b1 and a2..: construct a position where white has no reply after black's move
-    black, white = 1 << 0, (1 << 1) | (1 << 9)
-    state = (black, white, 1)
-    plays = board.legal_plays([state])
-    assert plays == [2, 18]  # c1 flips b1, c3 flips b2
-    after = board.next_state(state, 2)
-    # white's only discs left can still not outflank anything: the turn stays with black or the game ends
-    assert board.current_player(after) == 1 or board.winner([after]) != 0
+    passes = [(before, after) for history in _random_histories(board, 20, seed=2)
+              for before, after in zip(history, history[1:])
+              if board.current_player(before) == board.current_player(after) and not board.winner([after])]
+    assert passes  # random games of Reversi pass now and then
+    for before, after in passes:
+        black, white, player = after
+        other = (white, black) if player == 1 else (black, white)
+        assert board.legal_plays([after]) and not legal_mask(*other)  # the side that passed cannot move
+        with pytest.raises(InputError, match=f"player {3 - player} has no legal play, so the turn has passed"):
+            board.check_state((black, white, 3 - player))
 
 
 @pytest.mark.parametrize(
