@@ -10,7 +10,8 @@ Modules: :mod:`.tzdb` (offsets), :mod:`.sun` (equation of time), :mod:`.zones` a
 (solar offset), :mod:`.labels` (label placement), :mod:`.projection`, :mod:`.changes`,
 :mod:`.claims`, :mod:`.errata`; plotting in :mod:`.render`, :mod:`.figures` and :mod:`.recordings`;
 for the notebook :mod:`.listing` (the algorithm on the page), :mod:`.explore` (live controls and the
-animation) and :mod:`.solutions` (the exercises).
+animation) and :mod:`.solutions` (the exercises). :mod:`.checks` is the one check of the numbers and
+flags a user passes in; the disk caches are :mod:`article_kit.cache`'s.
 """
 from article_kit.solar.changes import ZoneChange, changes
 from article_kit.solar.claims import border_jumps, claims_table

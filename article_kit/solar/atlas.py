@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from article_kit import paths
+from article_kit import cache, paths
 from article_kit.errors import InputError
 from article_kit.solar.raster import Grid, fill_polygons
 
@@ -171,10 +171,6 @@ def unwrap_ring(ring: np.ndarray) -> list[np.ndarray]:
     return out
 
 
-def _checksum(ids: np.ndarray) -> str:
-    return hashlib.sha256(np.ascontiguousarray(ids).tobytes()).hexdigest()
-
-
 def build_country_grid(res: float = 0.1, path: Path = COUNTRIES_FILE) -> np.ndarray:
     """Index into ``atlas().countries`` of the country at each cell centre, -1 over water (int16)."""
     grid = Grid(res)
@@ -195,23 +191,38 @@ def build_country_grid(res: float = 0.1, path: Path = COUNTRIES_FILE) -> np.ndar
     return fill_polygons(grid, rings, np.array(owner), np.array(values, dtype=np.int16), out)
 
 
-@functools.lru_cache(maxsize=4)
-def country_grid(res: float = 0.1) -> np.ndarray:
-    """:func:`build_country_grid`, cached on disk by file checksum and resolution (verified on load)."""
-    with open(COUNTRIES_FILE, "rb") as fh:
-        source = hashlib.sha256(fh.read()).hexdigest()[:16]
-    cache = paths.CACHE / "solar" / f"country_grid_{source}_res{res:g}.npz"
-    grid = Grid(res)
+#: Bumped whenever the country grid's meaning changes, so old cache files are not reused.
+COUNTRY_LAYOUT = 2
+
+
+def country_cache(res: float) -> tuple[Path, str]:
+    """(path, key) of the cached country grid at ``res``: keyed by the checksum of the atlas file as
+    it is now (an edited file is never answered from an old cache), the layout and the resolution."""
     try:
-        with np.load(cache, allow_pickle=False) as npz:
-            ids, stored = npz["ids"], str(npz["sha256"])
-        if ids.shape == grid.shape and stored == _checksum(ids):
-            return ids
-    except (OSError, ValueError, KeyError, EOFError):
-        pass
-    ids = build_country_grid(res)
-    cache.parent.mkdir(parents=True, exist_ok=True)
-    tmp = cache.with_name(f".{cache.stem}.tmp.npz")
-    np.savez_compressed(tmp, ids=ids, sha256=_checksum(ids))
-    tmp.replace(cache)
-    return ids
+        source = hashlib.sha256(COUNTRIES_FILE.read_bytes()).hexdigest()[:16]
+    except OSError as exc:
+        raise InputError(f"cannot read the country atlas ({exc.strerror})", file=COUNTRIES_FILE) from None
+    key = f"countries-{source}_layout{COUNTRY_LAYOUT}_res{res:g}"
+    return paths.CACHE / "solar" / f"country_grid_{key}.npz", key
+
+
+def country_grid(res: float = 0.1) -> np.ndarray:
+    """:func:`build_country_grid` at ``res`` degrees, cached on disk by :mod:`article_kit.cache`
+    (verified on load, rebuilt on damage; the vendored file's checksum is checked when it is read).
+
+    Raises:
+        InputError: a resolution that is not a number, does not divide 180 degrees or lies
+            outside [0.01, 10].
+    """
+    return _country_grid_cached(Grid(res).res)
+
+
+@functools.lru_cache(maxsize=4)
+def _country_grid_cached(res: float) -> np.ndarray:
+    path, key = country_cache(res)
+    return cache.cached(path, key, lambda: {"ids": build_country_grid(res)})["ids"]
+
+
+def clear_memory_cache() -> None:
+    """Forget country grids held in memory (the disk cache stays); for tests of the cache itself."""
+    _country_grid_cached.cache_clear()

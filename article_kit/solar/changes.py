@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from article_kit.solar import atlas, cities, zones
+from article_kit.solar import atlas, checks, cities, zones
 from article_kit.solar.overrides import DEFAULT_SCENARIO, Scenario, scenario
 from article_kit.solar.tzdb import single_instant
 
@@ -61,8 +61,10 @@ def changes(start: Any, end: Any, dst: bool = False, overrides: str | Scenario |
     Sorted by population affected, largest first. ``dst=False`` compares standard time.
 
     Raises:
-        InputError: a naive datetime or an unknown scenario.
+        InputError: a naive datetime, an unknown scenario, a ``dst`` that is not a bool or a bad
+            resolution.
     """
+    dst = checks.flag(dst, "dst")
     t0, t1 = single_instant(start), single_instant(end)
     rules = scenario(overrides)
     names = zones.zone_grid(res).names

@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from article_kit.solar import atlas, cities, zones
+from article_kit.solar import atlas, checks, cities, zones
 from article_kit.solar.offsets import OffsetMap, offset_map
 from article_kit.solar.overrides import DEFAULT_SCENARIO, Scenario, scenario
 from article_kit.solar.sun import clock_minus_solar
@@ -48,7 +48,11 @@ def border_jumps(om: OffsetMap, min_km: float = 25.0) -> list[BorderJump]:
     in different countries and in inhabited zones form a border edge. A pair seen along less than
     about ``min_km`` of border (in cells of the grid) is dropped: it is a misregistration of the zone
     and country data sets, not a border.
+
+    Raises:
+        InputError: ``min_km`` not a number within [0, 20000].
     """
+    min_km = checks.number(min_km, "min_km", 0.0, 20000.0, unit="km")
     min_edges = int(np.ceil(min_km / (om.grid.res * 111.2)))
     country, offset, ok = om.country, om.clock_offset, om.inhabited_land
     pairs = []
@@ -76,7 +80,12 @@ def distinct_offsets(om: OffsetMap, country: str) -> list[float]:
 
 
 def latest_noon(om: OffsetMap, top: int = 5) -> list[tuple[str, float]]:
-    """The countries where solar noon comes latest on the clock: (name, largest clock - solar, h)."""
+    """The countries where solar noon comes latest on the clock: (name, largest clock - solar, h).
+
+    Raises:
+        InputError: ``top`` not an integer of at least 0.
+    """
+    top = checks.number(top, "top", 0, integer=True)
     mask = om.inhabited_land
     solar = om.solar[mask]
     who = om.country[mask]

@@ -17,7 +17,7 @@ from matplotlib.figure import Figure
 
 from article_kit import style
 from article_kit.errors import InputError
-from article_kit.solar import render, zones
+from article_kit.solar import checks, render, zones
 from article_kit.solar.changes import changes
 from article_kit.solar.figures import ARTICLE_DATE, LATEST_DATE
 from article_kit.solar.offsets import offset_map, solar_offset
@@ -152,7 +152,12 @@ def map_panel(day: date = ARTICLE_DATE.date(), city_name: str = "Kashgar") -> An
 
 
 def animation_years(step: int = 4) -> list[int]:
-    """1970, 1974, ... and the last year (the pinned tzdata's), each once."""
+    """1970, 1974, ... and the last year (the pinned tzdata's), each once.
+
+    Raises:
+        InputError: ``step`` not an integer within [1, 60].
+    """
+    step = checks.number(step, "step", 1, 60, integer=True)
     years = list(range(1970, LATEST_DATE.year + 1, step))
     return years if years[-1] == LATEST_DATE.year else years + [LATEST_DATE.year]
 
@@ -160,8 +165,15 @@ def animation_years(step: int = 4) -> list[int]:
 def year_animation(step: int = 4, res: float = 0.5, dpi: float = 60.0) -> Any:
     """The standard-time map on 1 July of every ``step``-th year from 1970, as an inline animation
     (:func:`article_kit.animate.animation`); each frame's title names how many zones changed since
-    the frame before."""
+    the frame before.
+
+    Raises:
+        InputError: a bad ``step`` (:func:`animation_years`), ``res`` or ``dpi`` (:func:`render.check_dpi`).
+    """
     from article_kit.animate import animation
+
+    render.check_dpi(dpi)
+    zones.Grid(res)
     from article_kit.solar.recordings import year_image
 
     years = animation_years(step)

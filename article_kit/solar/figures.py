@@ -15,9 +15,9 @@ from matplotlib.figure import Figure
 
 from article_kit import style
 from article_kit.export import register_figure
-from article_kit.solar import render, zones
+from article_kit.solar import checks, render, zones
 from article_kit.solar.offsets import offset_map, solar_offset
-from article_kit.solar.sun import equation_of_time
+from article_kit.solar.sun import EOT_YEARS, equation_of_time
 from article_kit.solar.tzdb import TZDATA_VERSION
 
 UTC = timezone.utc
@@ -117,6 +117,9 @@ def plot_map_steps(when: datetime = ARTICLE_DATE, res: float = 0.25, dpi: float 
 
 
 def _year_days(year: int) -> list[datetime]:
+    """Noon UTC of each of 365 days from 1 January of ``year``, after checking the year lies in
+    :data:`~article_kit.solar.sun.EOT_YEARS` (the figures of this year plot the equation of time)."""
+    year = checks.number(year, "year", *EOT_YEARS, integer=True)
     start = datetime(year, 1, 1, 12, tzinfo=UTC)
     return [start + timedelta(days=d) for d in range(365)]
 

@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from article_kit.errors import InputError
+from article_kit.solar import checks
 
 #: Labels at least this important get a "kick" after the annealing (see ``place_labels``).
 KICK_PRIORITY = 0.9
@@ -100,6 +101,54 @@ class Placement:
     def shown(self) -> np.ndarray:
         """Boolean mask of the labels kept on the map."""
         return self.choice >= 0
+
+
+def check_label(lab: LabelSpec, field: str) -> None:
+    """Check one label's inputs (``field`` names it in messages, e.g. ``labels[3]``).
+
+    Decisions: sizes are finite and positive (a zero-size box overlaps nothing and a NaN one is
+    placed at NaN); anchors and candidates are finite map coordinates, at least one candidate of
+    shape (K, 2); priority lies in (0, 1]; ``kind`` is "point" or "area"; ``outside`` has one finite
+    share of at least 0 per candidate (the renderer adds a leader-line price, so it may exceed 1).
+
+    Raises:
+        InputError: naming ``field``'s part (``.size``, ``.anchor``...) and the value.
+    """
+    if not isinstance(lab, LabelSpec):
+        raise InputError("expected a LabelSpec", field=field, value=lab)
+    if not isinstance(lab.text, str):
+        raise InputError("must be a string", field=f"{field}.text", value=lab.text)
+    size = checks.numbers(lab.size, f"{field}.size", unit="map units")
+    if size.shape != (2,) or (size <= 0).any():
+        raise InputError(f"must be (width, height), both positive, for label {lab.text!r}",
+                         field=f"{field}.size", value=lab.size)
+    if checks.numbers(lab.anchor, f"{field}.anchor").shape != (2,):
+        raise InputError(f"must be one (x, y) point for label {lab.text!r}", field=f"{field}.anchor",
+                         value=lab.anchor)
+    cand = checks.numbers(lab.candidates, f"{field}.candidates")
+    if cand.ndim != 2 or cand.shape[1] != 2 or len(cand) == 0:
+        raise InputError(f"must be at least one (x, y) centre, shape (K, 2), for label {lab.text!r}",
+                         field=f"{field}.candidates", value=cand.shape)
+    checks.number(lab.priority, f"{field}.priority", 1e-9, 1.0)
+    if lab.kind not in ("point", "area"):
+        raise InputError("must be 'point' or 'area'", field=f"{field}.kind", value=lab.kind)
+    if lab.outside is not None:
+        out = checks.numbers(lab.outside, f"{field}.outside", 0.0)
+        if out.shape != (len(cand),):
+            raise InputError(f"needs one share per candidate ({len(cand)}) for label {lab.text!r}",
+                             field=f"{field}.outside", value=out.shape)
+
+
+def check_weights(weights: Weights) -> None:
+    """Every weight of the cost is a finite number of at least 0.
+
+    Raises:
+        InputError: naming the weight, e.g. ``weights.overlap``.
+    """
+    if not isinstance(weights, Weights):
+        raise InputError("expected a Weights", field="weights", value=weights)
+    for name in ("distance", "region", "lines", "points", "overlap", "hide"):
+        checks.number(getattr(weights, name), f"weights.{name}", 0.0)
 
 
 def point_candidates(x: float, y: float, width: float, height: float, gap: float) -> np.ndarray:
@@ -181,14 +230,17 @@ def place_labels(labels: list[LabelSpec], obstacles: Obstacles | None = None, *,
 
     The starting point, whose overlaps are reported as ``overlaps_before``, is the naive placement:
     every label shown at its first (preferred) candidate.
+
+    Raises:
+        InputError: a label, weight, ``seed`` or ``steps`` that fails its check (:func:`check_label`).
     """
+    seed = checks.number(seed, "seed", 0, integer=True)
+    steps = None if steps is None else checks.number(steps, "steps", 0, 10_000_000, integer=True)
+    check_weights(weights)
     if not labels:
         return Placement(np.zeros(0, int), np.zeros((0, 2)), 0, 0, 0.0, 0.0)
-    for lab in labels:
-        cand = np.asarray(lab.candidates, float)
-        if cand.ndim != 2 or cand.shape[1] != 2 or len(cand) == 0 or min(lab.size) <= 0:
-            raise InputError("a label needs positive size and at least one (x, y) candidate",
-                             field="labels", value=lab.text)
+    for i, lab in enumerate(labels):
+        check_label(lab, f"labels[{i}]")
     k_of = np.array([len(lab.candidates) for lab in labels])
     owner = np.repeat(np.arange(len(labels)), k_of)
     first = np.concatenate([[0], np.cumsum(k_of)[:-1]])
@@ -201,11 +253,7 @@ def place_labels(labels: list[LabelSpec], obstacles: Obstacles | None = None, *,
     unary -= np.repeat(unary[first], k_of)  # the preferred candidate costs no distance
     for i, lab in enumerate(labels):
         if lab.outside is not None:
-            out = np.asarray(lab.outside, float)
-            if out.shape != (k_of[i],):
-                raise InputError(f"needs one 'outside' share per candidate ({k_of[i]})", field="outside",
-                                 value=lab.text)
-            unary[first[i]:first[i] + k_of[i]] += weights.region * out
+            unary[first[i]:first[i] + k_of[i]] += weights.region * np.asarray(lab.outside, float)
     if obstacles is not None:
         unary += weights.lines * _line_fraction(obstacles, boxes)
     dots = np.array([lab.anchor for lab in labels if lab.kind == "point"], float).reshape(-1, 2)

@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from article_kit.solar import atlas, zones
+from article_kit.solar import atlas, checks, zones
 from article_kit.solar.overrides import DEFAULT_SCENARIO, Scenario, scenario
 from article_kit.solar.raster import Grid
 from article_kit.solar.sun import clock_minus_solar, equation_of_time
@@ -34,8 +34,10 @@ def solar_offset(lat: Any, lon: Any, when: Any, dst: bool = True, apparent: bool
             :class:`~article_kit.solar.overrides.Scenario`, or None for tzdata unchanged.
 
     Raises:
-        InputError: coordinates out of range, a naive datetime, an unknown scenario.
+        InputError: coordinates out of range, a naive datetime, an unknown scenario, a flag that
+            is not a bool.
     """
+    dst, apparent = checks.flag(dst, "dst"), checks.flag(apparent, "apparent")
     lat_a, lon_a = zones.check_coordinates(lat, lon)
     seconds = as_utc_seconds(when)
     rules = scenario(overrides)
@@ -108,7 +110,13 @@ class OffsetMap:
 
 def offset_map(when: Any, dst: bool = True, apparent: bool = False,
                overrides: str | Scenario | None = DEFAULT_SCENARIO, res: float = zones.DEFAULT_RES) -> OffsetMap:
-    """The :class:`OffsetMap` at instant ``when`` (zone grid and country grid from the disk cache)."""
+    """The :class:`OffsetMap` at instant ``when`` (zone grid and country grid from the disk cache).
+
+    Raises:
+        InputError: not one aware instant, a flag that is not a bool, an unknown scenario, a bad
+            resolution (see :func:`~article_kit.solar.zones.zone_grid`).
+    """
+    dst, apparent = checks.flag(dst, "dst"), checks.flag(apparent, "apparent")
     instant = single_instant(when)
     rules = scenario(overrides)
     zgrid = zones.zone_grid(res)

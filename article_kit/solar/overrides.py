@@ -143,6 +143,39 @@ def _parse_override(entry: dict, *, file: Path, line: int | None, known_zones: f
                     offset=None if offset is None else float(offset), dst=float(dst), since=since, until=until)
 
 
+def _key_line(text: str, name: str) -> int | None:
+    """The first line that defines ``name`` as a key or a table header, if any."""
+    pattern = re.compile(r"^\s*(\[\[?\s*)?" + re.escape(name) + r"\s*(\]|=)")
+    return next((i + 1 for i, line in enumerate(text.splitlines()) if pattern.match(line)), None)
+
+
+def _declared_scenarios(tables: Any, text: str, path: Path) -> dict[str, dict]:
+    """The ``[scenarios.<name>]`` tables, checked: known keys, a string description, a declared base.
+
+    Raises:
+        InputError: at the scenario's line, naming the field.
+    """
+    if not isinstance(tables, dict) or not all(isinstance(spec, dict) for spec in tables.values()):
+        raise InputError("'scenarios' must hold one table per scenario, e.g. [scenarios.legal]", file=path,
+                         line=_key_line(text, "scenarios"), field="scenarios")
+    declared: dict[str, dict] = dict(tables)
+    declared.setdefault(DEFAULT_SCENARIO, {"description": "Legal time"})
+    for name, spec in declared.items():
+        line = _key_line(text, f"scenarios.{name}")
+        bad = set(spec) - _SCENARIO_KEYS
+        if bad:
+            raise InputError(f"unknown key in scenario {name!r}; allowed keys: {', '.join(sorted(_SCENARIO_KEYS))}",
+                             file=path, line=line, field=sorted(bad)[0])
+        if not isinstance(spec.get("description", ""), str):
+            raise InputError(f"scenario {name!r}: the description must be a string", file=path, line=line,
+                             field="description", value=spec["description"])
+        base = spec.get("base")
+        if base is not None and (not isinstance(base, str) or base not in tables and base != DEFAULT_SCENARIO):
+            raise InputError(f"scenario {name!r} builds on an unknown scenario; declared: {', '.join(declared)}",
+                             file=path, line=line, field="base", value=base)
+    return declared
+
+
 def load_scenarios(path: str | Path = OVERRIDES_FILE) -> dict[str, Scenario]:
     """Read and check an overrides file; return its scenarios by name (bases resolved).
 
@@ -165,16 +198,15 @@ def load_scenarios(path: str | Path = OVERRIDES_FILE) -> dict[str, Scenario]:
                          column=int(found.group(2)) if found else None) from None
     unknown = set(doc) - {"scenarios", "override", "uninhabited"}
     if unknown:
-        raise InputError("unknown top-level table", file=path, field=sorted(unknown)[0])
-    declared: dict[str, dict] = dict(doc.get("scenarios", {}))
-    declared.setdefault(DEFAULT_SCENARIO, {"description": "Legal time"})
-    for name, spec in declared.items():
-        bad = set(spec) - _SCENARIO_KEYS
-        if bad:
-            raise InputError(f"unknown key in scenario {name!r}", file=path, field=sorted(bad)[0])
-        if "base" in spec and spec["base"] not in declared:
-            raise InputError(f"scenario {name!r} builds on an unknown scenario", file=path, field="base",
-                             value=spec["base"])
+        first = sorted(unknown)[0]
+        raise InputError("unknown top-level table; allowed: scenarios, override, uninhabited", file=path,
+                         line=_key_line(text, first), field=first)
+    for table in ("override", "uninhabited"):
+        entries = doc.get(table, [])
+        if not isinstance(entries, list) or not all(isinstance(e, dict) for e in entries):
+            raise InputError(f"'{table}' must be an array of tables, written [[{table}]]", file=path,
+                             line=_key_line(text, table), field=table)
+    declared = _declared_scenarios(doc.get("scenarios", {}), text, path)
     known = frozenset(territory_names())
     own: dict[str, dict[str, Override]] = {name: {} for name in declared}
     for entry, line in zip(doc.get("override", []), _header_lines(text, "override") + [None] * 999):

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from article_kit.errors import InputError
+from article_kit.solar import checks
 
 PROJECTIONS = ("miller", "equirectangular")
 
@@ -25,12 +26,11 @@ class Projection:
     central_meridian: float = 0.0
 
     def __post_init__(self) -> None:
-        if self.name not in PROJECTIONS:
+        if not isinstance(self.name, str) or self.name not in PROJECTIONS:
             raise InputError(f"unknown projection; choose one of {', '.join(PROJECTIONS)}",
                              field="projection", value=self.name)
-        if not np.isfinite(self.central_meridian) or not -180 <= self.central_meridian <= 180:
-            raise InputError("central meridian must be within [-180, 180] degrees",
-                             field="central_meridian", value=self.central_meridian)
+        object.__setattr__(self, "central_meridian",
+                           checks.number(self.central_meridian, "central_meridian", -180.0, 180.0, unit="degrees"))
 
     def x(self, lon: np.ndarray) -> np.ndarray:
         """Map x of longitudes: relative to the central meridian, wrapped to [-180, 180)."""

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from article_kit.errors import InputError
+from article_kit.solar import checks
 
 
 @dataclass(frozen=True)
@@ -23,11 +24,12 @@ class Grid:
     res: float
 
     def __post_init__(self) -> None:
-        in_range = isinstance(self.res, (int, float)) and 0.01 <= self.res <= 10.0
-        cols = 360.0 / self.res if in_range else 0.0
-        if not in_range or abs(cols - round(cols)) > 1e-6 or (round(cols) % 2):
+        res = checks.number(self.res, "res", 0.01, 10.0, unit="degrees")
+        cols = 360.0 / res
+        if abs(cols - round(cols)) > 1e-6 or (round(cols) % 2):
             raise InputError("grid resolution must divide 180 degrees, between 0.01 and 10",
                              field="res", value=self.res)
+        object.__setattr__(self, "res", res)
 
     @property
     def width(self) -> int:
@@ -64,7 +66,7 @@ class Grid:
 
 
 def fill_polygons(grid: Grid, rings: list[np.ndarray], polygon_of_ring: np.ndarray,
-                  value_of_polygon: np.ndarray, out: np.ndarray) -> np.ndarray:
+                  value_of_polygon: np.ndarray, out: np.ndarray, cover: np.ndarray | None = None) -> np.ndarray:
     """Paint ``value_of_polygon[p]`` into ``out`` on the cells whose centre lies inside polygon ``p``.
 
     Args:
@@ -76,6 +78,8 @@ def fill_polygons(grid: Grid, rings: list[np.ndarray], polygon_of_ring: np.ndarr
         value_of_polygon: the value written for each polygon.
         out: the grid to paint into (modified in place and returned). Where polygons overlap, the
             one with the higher index wins.
+        cover: optional integer grid of ``grid.shape``; each cell gets the number of polygons
+            covering it added (more than 1 where polygons overlap).
     """
     if not rings:
         return out
@@ -120,4 +124,6 @@ def fill_polygons(grid: Grid, rings: list[np.ndarray], polygon_of_ring: np.ndarr
     flat = np.repeat(base - run_start, length) + np.arange(int(length.sum()))
     values = np.repeat(np.asarray(value_of_polygon)[polys], length)
     out.reshape(-1)[flat] = values
+    if cover is not None:
+        cover.reshape(-1)[:] += np.bincount(flat, minlength=cover.size).astype(cover.dtype)
     return out

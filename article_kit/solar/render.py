@@ -26,7 +26,8 @@ from shapely.geometry import Polygon
 from shapely.ops import polylabel
 
 from article_kit import style
-from article_kit.solar import atlas, cities, labels, zones
+from article_kit.errors import InputError
+from article_kit.solar import atlas, checks, cities, labels, zones
 from article_kit.solar.changes import changes
 from article_kit.solar.offsets import OffsetMap, offset_map
 from article_kit.solar.overrides import DEFAULT_SCENARIO, Scenario
@@ -46,6 +47,13 @@ BOUNDARY = (0.15, 0.15, 0.15)
 MIN_PT, MIN_STROKE = 6.0, 0.25
 #: Coastlines and country borders at print size, points.
 COAST_PT, BORDER_PT = 0.3, 0.4
+#: The pixel density of the raster layer is refused outside [MIN_DPI, MAX_DPI]. Below 20 dpi a
+#: two-column map is under 140 pixels wide, more than 2.5 degrees a pixel: half-hour zones and most
+#: countries vanish and the label optimiser works on a few dozen pixels, so the map says nothing.
+#: Above 600 dpi (twice print resolution) the rasters pass a gigabyte for no visible gain.
+MIN_DPI, MAX_DPI = 20.0, 600.0
+#: Label type is refused below the print rule :data:`MIN_PT` and above this size (points).
+MAX_LABEL_PT = 36.0
 
 
 def attribution(width_in: float | None = None, pt: float = MIN_PT) -> str:
@@ -224,6 +232,13 @@ class LabelStyle:
     countries: int = 24
     cities: int = 16
 
+    def __post_init__(self) -> None:
+        """Type sizes within [:data:`MIN_PT`, :data:`MAX_LABEL_PT`], label counts integers in [0, 1000]."""
+        for name in ("zone_pt", "country_pt", "city_pt"):
+            checks.number(getattr(self, name), f"label_style.{name}", MIN_PT, MAX_LABEL_PT, unit="points")
+        for name in ("countries", "cities"):
+            checks.number(getattr(self, name), f"label_style.{name}", 0, 1000, integer=True)
+
 
 #: Labels for the notebook's screen rendering (the figure shown about 900 px wide, so 8 pt reads as
 #: about 14 px): larger type, fewer labels.
@@ -330,6 +345,42 @@ def build_labels(om: OffsetMap, image: MapImage, units_per_inch: tuple[float, fl
     return out, styles
 
 
+def check_dpi(dpi: Any) -> float:
+    """``dpi`` after checking it is a number within [:data:`MIN_DPI`, :data:`MAX_DPI`].
+
+    Raises:
+        InputError: naming ``dpi`` and the value.
+    """
+    return checks.number(dpi, "dpi", MIN_DPI, MAX_DPI, unit="pixels per inch")
+
+
+def check_size(size: Any) -> None:
+    """``size`` names a figure size of :mod:`article_kit.style`.
+
+    Raises:
+        InputError: anything else, naming ``size``.
+    """
+    if not isinstance(size, str):
+        raise InputError("must be the name of a figure size, e.g. 'two_column_tall'", field="size", value=size)
+    style.size(size)
+
+
+def check_map_options(size: Any, dpi: Any, show_labels: Any, label_style: Any, seed: Any) -> None:
+    """The checks of :func:`render_map`'s drawing options, made before any map is computed.
+
+    Raises:
+        InputError: a ``size`` that is not a named figure size, a ``dpi`` out of range, a
+            ``show_labels`` that is not a bool, a ``label_style`` that is not a :class:`LabelStyle`,
+            a ``seed`` that is not an integer of at least 0.
+    """
+    check_size(size)
+    check_dpi(dpi)
+    checks.flag(show_labels, "show_labels")
+    if not isinstance(label_style, LabelStyle):
+        raise InputError("expected a LabelStyle", field="label_style", value=label_style)
+    checks.number(seed, "seed", 0, integer=True)
+
+
 def draw_map(ax: Axes, om: OffsetMap, *, projection: str = "miller", central_meridian: float = CENTRAL_MERIDIAN,
              lat_range: tuple[float, float] = LAT_RANGE, dpi: float = 300.0, show_labels: bool = True,
              label_style: LabelStyle = LabelStyle(), seed: int = 0) -> labels.Placement | None:
@@ -338,7 +389,8 @@ def draw_map(ax: Axes, om: OffsetMap, *, projection: str = "miller", central_mer
     fig = ax.figure
     box = ax.get_position()
     w_in, h_in = box.width * fig.get_figwidth(), box.height * fig.get_figheight()
-    frame = Frame(proj, lat_range, max(8, int(round(w_in * dpi))), max(4, int(round(h_in * dpi))))
+    dpi = check_dpi(dpi)
+    frame = Frame(proj, lat_range, int(round(w_in * dpi)), int(round(h_in * dpi)))
     image = project(om, frame)
     x0, x1, y0, y1 = frame.extent
     ax.imshow(image.rgba(), extent=frame.extent, origin="upper", interpolation="nearest", aspect="auto")
@@ -459,8 +511,11 @@ def render_map(when: Any, dst: bool = False, apparent: bool = False, projection:
 
     Raises:
         InputError: a naive datetime, an unknown projection, scenario or size, a central meridian
-            outside [-180, 180].
+            outside [-180, 180], a ``dpi`` outside [:data:`MIN_DPI`, :data:`MAX_DPI`], a bad flag,
+            label style or seed (:func:`check_map_options`).
     """
+    check_map_options(size, dpi, show_labels, label_style, seed)
+    Projection(projection, central_meridian)
     om = offset_map(when, dst=dst, apparent=apparent, overrides=overrides, res=res)
     fig = render_panels([(om, title_of(om))], size=size, projection=projection, central_meridian=central_meridian,
                         dpi=dpi, show_labels=show_labels, label_style=label_style, seed=seed)
@@ -475,7 +530,14 @@ def render_change_map(start: Any, end: Any, dst: bool = False, projection: str =
     """A map of the zones whose offset changed between ``start`` and ``end``, coloured by the change.
 
     Unchanged land is muted; the ``top`` changes by population are listed beside the legend.
+
+    Raises:
+        InputError: as :func:`render_map`, or a ``top`` that is not an integer in [0, 100].
     """
+    check_size(size)
+    check_dpi(dpi)
+    checks.number(top, "top", 0, 100, integer=True)
+    Projection(projection, central_meridian)
     found = changes(start, end, dst=dst, overrides=overrides, res=res)
     om = offset_map(end, dst=dst, overrides=overrides, res=res)
     delta = np.zeros(len(om.zone_names))

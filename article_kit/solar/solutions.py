@@ -11,6 +11,7 @@ from __future__ import annotations
 from datetime import datetime, timezone
 from pathlib import Path
 
+from article_kit.solar import checks
 from article_kit.solar.changes import changes
 from article_kit.solar.overrides import OVERRIDES_FILE, Scenario, load_scenarios
 from article_kit.solar.offsets import solar_offset
@@ -78,7 +79,15 @@ def crimea_on_kyiv_time(path: Path) -> dict[str, float]:
 
 def busiest_years(first: int = 1971, last: int = 2026, res: float = 1.0, top: int = 3) -> list[tuple[int, int]]:
     """Exercise 3: (year, number of inhabited zones whose standard offset changed since 1 July of the
-    year before), the ``top`` busiest years, most changes first (ties: earlier year first)."""
+    year before), the ``top`` busiest years, most changes first (ties: earlier year first).
+
+    Raises:
+        InputError: ``first`` or ``last`` not an integer year within [1971, 2100] or ``last`` before
+            ``first``; ``top`` not an integer of at least 0.
+    """
+    first = checks.number(first, "first", 1971, 2100, integer=True)
+    last = checks.number(last, "last", first, 2100, integer=True)
+    top = checks.number(top, "top", 0, integer=True)
     counts = []
     for year in range(first, last + 1):
         start, end = datetime(year - 1, 7, 1, 12, tzinfo=UTC), datetime(year, 7, 1, 12, tzinfo=UTC)

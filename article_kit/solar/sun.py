@@ -10,15 +10,38 @@ from typing import Any
 
 import numpy as np
 
+from article_kit.errors import InputError
 from article_kit.solar.tzdb import as_utc_seconds
 
 _UNIX_EPOCH_JD = 2440587.5
 _J2000_JD = 2451545.0
 
+#: The years the equation of time is computed for: the span over which its low-precision series is
+#: documented to stay well under half a minute of the truth (Meeus, and NOAA's calculator built on
+#: it, state 1900-2100). Outside it the error grows with the square of the time from J2000, so we
+#: refuse rather than answer.
+EOT_YEARS = (1900, 2100)
+
+
+def check_years(seconds: np.ndarray, field: str = "when") -> None:
+    """Refuse instants outside :data:`EOT_YEARS`, naming the first such year and the range.
+
+    Raises:
+        InputError: an instant before 1 January of the first year or after 31 December of the last.
+    """
+    years = np.asarray(seconds, dtype=float).astype("datetime64[s]").astype("datetime64[Y]").astype(np.int64) + 1970
+    bad = (years < EOT_YEARS[0]) | (years > EOT_YEARS[1])
+    if bad.any():
+        raise InputError(f"the equation of time is only computed for the years {EOT_YEARS[0]}-{EOT_YEARS[1]}, "
+                         "where its series is accurate to under half a minute", field=field,
+                         value=int(years[bad].flat[0]))
+
 
 def julian_century(when: Any) -> np.ndarray:
     """Julian centuries since J2000.0 for an aware datetime (or array / datetime64, UTC)."""
-    jd = as_utc_seconds(when) / 86400.0 + _UNIX_EPOCH_JD
+    seconds = as_utc_seconds(when)
+    check_years(seconds)
+    jd = seconds / 86400.0 + _UNIX_EPOCH_JD
     return (jd - _J2000_JD) / 36525.0
 
 
@@ -30,6 +53,9 @@ def equation_of_time(when: Any) -> np.ndarray | float:
     ``y = tan^2(eps / 2)``, ``E = y sin 2L0 - 2e sin M + 4ey sin M cos 2L0 - y^2/2 sin 4L0 -
     5/4 e^2 sin 2M`` radians, times 4 minutes per degree. Accurate to well under half a minute
     over 1900-2100; the extremes are about -14.2 min (mid February) and +16.4 min (early November).
+
+    Raises:
+        InputError: a naive datetime, or an instant outside the years :data:`EOT_YEARS`.
     """
     t = julian_century(when)
     mean_longitude = np.radians((280.46646 + t * (36000.76983 + 0.0003032 * t)) % 360.0)

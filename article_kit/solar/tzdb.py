@@ -29,6 +29,7 @@ import numpy as np
 import tzdata
 
 from article_kit.errors import InputError
+from article_kit.solar import checks
 
 #: The IANA release of the pinned ``tzdata`` package (e.g. ``"2026f"``).
 TZDATA_VERSION: str = tzdata.IANA_VERSION
@@ -66,9 +67,11 @@ def as_utc_seconds(when: Any) -> np.ndarray:
     ``datetime64`` values (read as UTC). Naive datetimes are refused: their instant is ambiguous.
 
     Raises:
-        InputError: a naive datetime, or something that is not a date and time.
+        InputError: a naive datetime, a NaT, or something that is not a date and time.
     """
     if isinstance(when, np.ndarray) and np.issubdtype(when.dtype, np.datetime64):
+        if np.isnat(when).any():
+            raise InputError("not a time (NaT) among the instants", field="when", value=when[np.isnat(when)].flat[0])
         return (when.astype("datetime64[s]") - np.datetime64(0, "s")).astype(np.int64).astype(float)
     if isinstance(when, np.datetime64):
         return as_utc_seconds(np.asarray(when))
@@ -202,8 +205,9 @@ def utc_offset(zone: Any, when: Any, dst: bool = True) -> np.ndarray | float:
     tzdata already encodes. Returns a float for scalar input, else an array.
 
     Raises:
-        InputError: an unknown zone name or a naive datetime.
+        InputError: an unknown zone name, a naive datetime or a ``dst`` that is not a bool.
     """
+    dst = checks.flag(dst, "dst")
     seconds = as_utc_seconds(when)
     zones = np.asarray(zone, dtype=object)
     zones_b, seconds_b = np.broadcast_arrays(zones, seconds)
@@ -225,7 +229,11 @@ def offsets_of(names: list[str], when: Any, dst: bool = True) -> np.ndarray:
 
 
 def format_offset(hours: float) -> str:
-    """``5.75`` -> ``"UTC+05:45"``, ``-3.5`` -> ``"UTC-03:30"``, ``0`` -> ``"UTC+00:00"``."""
-    minutes = int(round(hours * 60))
+    """``5.75`` -> ``"UTC+05:45"``, ``-3.5`` -> ``"UTC-03:30"``, ``0`` -> ``"UTC+00:00"``.
+
+    Raises:
+        InputError: ``hours`` not a number within [-24, 24] (the widest a UTC offset can be).
+    """
+    minutes = int(round(checks.number(hours, "hours", -24.0, 24.0) * 60))
     sign = "+" if minutes >= 0 else "-"
     return f"UTC{sign}{abs(minutes) // 60:02d}:{abs(minutes) % 60:02d}"

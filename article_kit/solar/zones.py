@@ -3,15 +3,14 @@
 The territories are the polygons ``timezonefinder`` ships (timezone-boundary-builder, ODbL),
 ocean zones ``Etc/GMT±N`` included, so every point on Earth has a zone. :func:`zone_at` asks
 ``timezonefinder`` point by point (exact); :func:`zone_grid` rasterises all 1,300-odd boundary
-polygons with their holes at once (:mod:`article_kit.solar.raster`) and caches the result on disk,
-keyed by the boundary data version and the resolution, with a checksum that is verified on load:
-a damaged cache file is rebuilt, never trusted.
+polygons with their holes at once (:mod:`article_kit.solar.raster`), resolving cells where
+territories overlap by the same lookup, and caches the result on disk with :mod:`article_kit.cache`,
+keyed by the boundary data version, the grid layout and the resolution: a damaged cache file is
+rebuilt, never trusted.
 """
 from __future__ import annotations
 
 import functools
-import hashlib
-import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -21,12 +20,13 @@ import timezonefinder
 import timezonefinder_data
 from timezonefinder import TimezoneFinder
 
-from article_kit import paths
+from article_kit import cache, paths
 from article_kit.errors import InputError
+from article_kit.solar import checks
 from article_kit.solar.raster import Grid, fill_polygons
 
 #: Bumped whenever the grid's meaning changes, so old cache files are not reused.
-GRID_LAYOUT = 1
+GRID_LAYOUT = 2
 DEFAULT_RES = 0.1
 _SCALE = 1e-7  # timezonefinder stores degrees as int32 multiples of 1e-7
 
@@ -49,22 +49,19 @@ def data_version() -> str:
 
 
 def check_coordinates(lat: Any, lon: Any) -> tuple[np.ndarray, np.ndarray]:
-    """Latitude and longitude as float arrays, broadcast, after checking their ranges.
+    """Latitude and longitude as float arrays, broadcast, after checking them (:mod:`.checks`).
 
     Raises:
-        InputError: a latitude outside [-90, 90], a longitude outside [-180, 180], or a NaN.
+        InputError: not numbers (bools and strings included), a NaN, a latitude outside [-90, 90],
+            a longitude outside [-180, 180], or shapes that do not broadcast.
     """
+    lat_a = checks.numbers(lat, "lat", -90.0, 90.0, unit="degrees")
+    lon_a = checks.numbers(lon, "lon", -180.0, 180.0, unit="degrees")
     try:
-        lat_a, lon_a = np.broadcast_arrays(np.asarray(lat, dtype=float), np.asarray(lon, dtype=float))
-    except (TypeError, ValueError) as exc:
-        raise InputError(f"coordinates must be numbers of matching shapes ({exc})", field="lat/lon") from None
-    bad = ~((lat_a >= -90) & (lat_a <= 90))
-    if bad.any():
-        raise InputError("latitude must be within [-90, 90] degrees", field="lat", value=float(lat_a[bad][0]))
-    bad = ~((lon_a >= -180) & (lon_a <= 180))
-    if bad.any():
-        raise InputError("longitude must be within [-180, 180] degrees", field="lon", value=float(lon_a[bad][0]))
-    return lat_a, lon_a
+        return tuple(np.broadcast_arrays(lat_a, lon_a))
+    except ValueError:
+        raise InputError(f"lat and lon must have shapes that broadcast (got {lat_a.shape} and {lon_a.shape})",
+                         field="lat/lon") from None
 
 
 def zone_at(lat: Any, lon: Any) -> np.ndarray | str:
@@ -122,69 +119,54 @@ class ZoneGrid:
 
 
 def build_zone_grid(res: float = DEFAULT_RES) -> ZoneGrid:
-    """Rasterise the territories at ``res`` degrees (no cache)."""
+    """Rasterise the territories at ``res`` degrees (no cache).
+
+    The territory data has overlapping polygons where a border is disputed (Abkhazia in both
+    Asia/Tbilisi and Europe/Moscow, Xinjiang in Asia/Urumqi and Asia/Shanghai, Abyei, the West
+    Bank...), and which one a point belongs to is decided by :func:`zone_at`'s lookup order, not by
+    polygon index. So the fill paints the polygons in index order, counts how many cover each cell,
+    and asks :func:`zone_at`'s lookup for the centre of every cell covered more than once: the grid
+    agrees with the point lookup there by construction.
+    """
     grid = Grid(res)
     rings, polygon_of_ring, zone_of_polygon = territory_rings()
     ids = np.full(grid.shape, -1, dtype=np.int16)
-    fill_polygons(grid, rings, polygon_of_ring, zone_of_polygon, ids)
+    cover = np.zeros(grid.shape, dtype=np.int32)
+    fill_polygons(grid, rings, polygon_of_ring, zone_of_polygon, ids, cover=cover)
+    rows, cols = np.nonzero(cover > 1)
+    ids[rows, cols] = finder().timezone_ids_at(lngs=grid.lons()[cols], lats=grid.lats()[rows])
     return ZoneGrid(grid, ids, territory_names(), data_version())
 
 
+def cache_key(res: float = DEFAULT_RES) -> str:
+    """What a cached zone grid at ``res`` was built from: data version, grid layout, resolution."""
+    return f"{data_version()}_layout{GRID_LAYOUT}_res{res:g}"
+
+
 def cache_path(res: float = DEFAULT_RES) -> Path:
-    """Where the zone grid at ``res`` is cached (the key holds the data version and resolution)."""
-    key = f"{data_version()}_layout{GRID_LAYOUT}_res{res:g}"
-    return paths.CACHE / "solar" / f"zone_grid_{key}.npz"
-
-
-def _checksum(ids: np.ndarray, names: tuple[str, ...]) -> str:
-    digest = hashlib.sha256(np.ascontiguousarray(ids).tobytes())
-    digest.update("\n".join(names).encode())
-    return digest.hexdigest()
-
-
-def _load(path: Path, res: float) -> ZoneGrid | None:
-    """The cached grid, or None when the file is missing, unreadable or fails its checks."""
-    try:
-        with np.load(path, allow_pickle=False) as npz:
-            ids = npz["ids"]
-            names = tuple(str(n) for n in npz["names"])
-            stored = str(npz["sha256"])
-            version = str(npz["version"])
-    except (OSError, ValueError, KeyError, EOFError):
-        return None
-    grid = Grid(res)
-    if ids.shape != grid.shape or ids.dtype != np.int16 or version != data_version() \
-            or names != territory_names() or stored != _checksum(ids, names):
-        return None
-    return ZoneGrid(grid, ids, names, version)
+    """Where the zone grid at ``res`` is cached (named by :func:`cache_key`)."""
+    return paths.CACHE / "solar" / f"zone_grid_{cache_key(res)}.npz"
 
 
 def zone_grid(res: float = DEFAULT_RES, use_cache: bool = True) -> ZoneGrid:
     """The world grid of zone ids at ``res`` degrees, from the disk cache when it is valid.
 
-    A missing or corrupt cache file (bad checksum, wrong shape, other data version) is rebuilt and
-    rewritten atomically.
+    The cache is :mod:`article_kit.cache`'s: verified on load, rebuilt on any damage, written
+    atomically, kept in memory only when the cache folder cannot be written.
 
     Raises:
-        InputError: a resolution that does not divide 180 degrees or lies outside [0.01, 10].
+        InputError: a resolution that is not a number, does not divide 180 degrees or lies
+            outside [0.01, 10]; a ``use_cache`` that is not a bool.
     """
-    Grid(res)  # checks the resolution before any cache file is named after it
-    return _zone_grid_cached(float(res)) if use_cache else build_zone_grid(res)
+    use_cache = checks.flag(use_cache, "use_cache")
+    grid = Grid(res)  # checks the resolution before any cache file is named after it
+    return _zone_grid_cached(grid.res) if use_cache else build_zone_grid(grid.res)
 
 
 @functools.lru_cache(maxsize=4)
 def _zone_grid_cached(res: float) -> ZoneGrid:
-    path = cache_path(res)
-    found = _load(path, res)
-    if found is not None:
-        return found
-    built = build_zone_grid(res)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.stem}.{os.getpid()}.tmp.npz")
-    np.savez_compressed(tmp, ids=built.ids, names=np.array(built.names), version=built.version,
-                        sha256=_checksum(built.ids, built.names))
-    os.replace(tmp, path)
-    return built
+    arrays = cache.cached(cache_path(res), cache_key(res), lambda: {"ids": build_zone_grid(res).ids})
+    return ZoneGrid(Grid(res), arrays["ids"], territory_names(), data_version())
 
 
 def clear_memory_cache() -> None:

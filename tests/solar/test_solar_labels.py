@@ -54,7 +54,7 @@ def test_lines_push_labels_away():
 
 
 def test_bad_label():
-    with pytest.raises(InputError, match="field 'labels'"):
+    with pytest.raises(InputError, match=r"field 'labels\[0\]\.size'.*got \(0\.0, 1\.0\)"):
         place_labels([LabelSpec("x", (0, 0), (0.0, 1.0), np.array([[0.0, 0.0]]))])
 
 
@@ -89,7 +89,7 @@ def test_region_share_keeps_a_label_on_its_region():
     spec = LabelSpec("z", (0.0, 0.0), (2.0, 1.0), np.array([[0.0, 0.0], [0.0, 0.6]]), 1.0, "area",
                      outside=np.array([1.0, 0.0]))
     assert place_labels([spec], seed=0).choice[0] == 1
-    with pytest.raises(InputError, match="field 'outside'"):
+    with pytest.raises(InputError, match=r"field 'labels\[0\]\.outside'.*one share per candidate \(1\)"):
         place_labels([LabelSpec("z", (0.0, 0.0), (2.0, 1.0), np.array([[0.0, 0.0]]), outside=np.zeros(2))])
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from article_kit import cache
 from article_kit.errors import InputError
 from article_kit.solar import atlas, utc_offset, zone_at, zone_grid, zones
 from article_kit.solar.raster import Grid, fill_polygons
@@ -86,13 +87,13 @@ def test_corrupt_cache_is_rebuilt(tmp_path, monkeypatch):
         zones.clear_memory_cache()
         np.testing.assert_array_equal(zone_grid(5.0).ids, built.ids)
         assert calls == [5.0, 5.0]                 # rebuilt, and the file rewritten
-        assert zones._load(path, 5.0) is not None
+        assert cache.load(path, zones.cache_key(5.0)) is not None
         # a valid npz whose cells were altered fails its checksum and is not trusted
         with np.load(path) as npz:
             data = dict(npz)
         data["ids"] = np.zeros_like(data["ids"])
         np.savez_compressed(path, **data)
-        assert zones._load(path, 5.0) is None
+        assert cache.load(path, zones.cache_key(5.0)) is None
         zones.clear_memory_cache()
         np.testing.assert_array_equal(zone_grid(5.0).ids, built.ids)
         assert calls == [5.0, 5.0, 5.0]
@@ -140,3 +141,51 @@ def test_atlas_decoding_and_bad_files(tmp_path, monkeypatch):
     monkeypatch.setattr(atlas, "COUNTRIES_SHA256", "0" * 64)
     with pytest.raises(InputError, match="field 'sha256'"):
         atlas.load_topology(atlas.COUNTRIES_FILE)
+
+
+# boxes (lat0, lat1, lon0, lon1) around disputed or small regions where territories overlap or meet
+DISPUTED = {
+    "Abkhazia": (42.45, 43.55, 40.0, 42.1),          # in Asia/Tbilisi and Europe/Moscow polygons at once
+    "South Ossetia": (42.05, 42.65, 43.45, 44.5),
+    "Crimea": (44.4, 46.0, 32.5, 36.5),
+    "Abyei": (9.0, 10.2, 27.8, 29.2),                # Africa/Khartoum and Africa/Juba
+    "West Bank": (31.35, 32.55, 34.9, 35.6),         # Asia/Jerusalem and Asia/Hebron
+    "Xinjiang border": (35.0, 40.0, 73.5, 80.0),     # Asia/Urumqi over Asia/Shanghai
+    "Kashmir": (32.5, 36.0, 73.0, 78.5),
+    "Eucla": (-32.5, -31.0, 125.5, 129.5),
+}
+
+
+@pytest.mark.parametrize("region", DISPUTED)
+def test_grid_agrees_with_point_lookup_in_disputed_regions(region):
+    # at every cell centre of the region the grid holds exactly the zone the point lookup gives:
+    # overlapping territories are resolved by the lookup itself, not by polygon order
+    grid = zone_grid(0.1)
+    lat0, lat1, lon0, lon1 = DISPUTED[region]
+    lats, lons = grid.grid.lats(), grid.grid.lons()
+    lat = lats[(lats > lat0) & (lats < lat1)]
+    lon = lons[(lons > lon0) & (lons < lon1)]
+    la, lo = np.meshgrid(lat, lon, indexing="ij")
+    exact = zone_at(la, lo)
+    fast = np.array(grid.names, dtype=object)[grid.zone_at(la, lo)]
+    assert la.size > 40
+    assert (exact == fast).all(), sorted(set(zip(exact[exact != fast], fast[exact != fast])))
+
+
+def test_abkhazia_keeps_georgian_time_on_the_grid_and_at_points():
+    # Sukhumi: the lookup says Asia/Tbilisi (see data/solar/overrides.toml); the grid used to say
+    # Europe/Moscow, the last-painted of two overlapping polygons
+    grid = zone_grid(0.1)
+    assert zone_at(43.0, 41.02) == "Asia/Tbilisi"
+    assert grid.names[int(grid.zone_at(43.0, 41.02))] == "Asia/Tbilisi"
+
+
+def test_fill_counts_overlapping_polygons():
+    grid = Grid(10.0)
+    a = np.array([[-20.0, 20.0, 20.0, -20.0], [-20.0, -20.0, 20.0, 20.0]])
+    b = a + 10.0
+    out = np.full(grid.shape, -1, dtype=np.int16)
+    cover = np.zeros(grid.shape, dtype=np.int32)
+    fill_polygons(grid, [a, b], np.array([0, 1]), np.array([3, 4]), out, cover=cover)
+    assert (cover == 2).sum() == 9 and (cover == 1).sum() == 2 * (16 - 9)
+    assert (out == 4).sum() == 16

@@ -1,0 +1,162 @@
+"""The one on-disk cache layer: named arrays in ``.npz`` files under ``paths.CACHE``, never trusted.
+
+Every cache of the package that writes under ``paths.CACHE`` (the zone grid, the country grid, the
+city tables) goes through :func:`cached`. The decisions, and why:
+
+- **What a file holds.** A ``.npz`` of the cached arrays plus ``__key__``, the caller's key (what
+  the content was built from: data versions, resolution, a layout number bumped when the meaning
+  changes). The key is in the file as well as in its name, so a file copied or renamed by hand is
+  not reused. The file ends with a checksum of everything before it: the hex SHA-256 of the file's
+  other bytes, stored as the zip archive's comment, so the file is still a plain ``.npz`` and *any*
+  changed byte is seen, in the arrays or in the zip's own headers, timestamps and padding (a
+  checksum over the arrays alone misses about one flipped byte in eight of a small file).
+- **Verified on load.** A file is used only when its checksum matches, it reads completely and its
+  key equals the expected key. It is read with ``allow_pickle=False`` (a cache must not run code).
+  *Any* exception while reading (``zipfile.BadZipFile``, ``EOFError``, ``OSError``, ``ValueError``,
+  ``KeyError``, ``zlib.error``, pickle errors, ...) means damage, not a crash: a truncated, bit-flipped,
+  empty or foreign file is the normal case a cache must survive.
+- **Rebuilt on damage.** A missing or damaged file is rebuilt by the caller's ``build`` and the
+  result written over it, so the damage lasts one run, never until someone deletes ``build/cache``.
+- **Written atomically.** A write goes to a temporary file in the same folder with a unique name
+  (``.<name>.<pid>.<uuid>.tmp``) and is moved into place with :func:`os.replace`, so a reader sees
+  the old file or the new one, never half of one, and two processes filling the same cold cache at
+  once both succeed (the last rename wins; both files are complete and equal).
+- **Stale temporary files** (a writer killed mid-write) are never read, since only the final name
+  is. After each successful write the folder's temporary files of that cache are removed when their
+  writer's process no longer runs on this machine or they are older than :data:`STALE_SECONDS`; a
+  live writer's file is left alone.
+- **Unwritable folder.** A cache that cannot be written (read-only folder, no permission, the path
+  or a parent being a file, a full disk) is not an error: the freshly built result is returned from
+  memory and one :class:`CacheWarning` per folder and process says so.
+"""
+from __future__ import annotations
+
+import hashlib
+import io
+import os
+import time
+import uuid
+import warnings
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+#: Temporary files of a cache older than this (seconds) are stale even if their pid is running.
+STALE_SECONDS = 3600.0
+
+_KEY = "__key__"
+_DIGEST = 64  # hex characters of a SHA-256, the zip comment that ends every cache file
+_warned: set[Path] = set()
+
+Arrays = dict[str, np.ndarray]
+
+
+class CacheWarning(UserWarning):
+    """A cache could not be written; the result is used from memory."""
+
+
+def seal(npz: bytes) -> bytes:
+    """``npz`` (a zip without comment) with the hex SHA-256 of its other bytes as its zip comment."""
+    if npz[-22:-18] != b"PK\x05\x06" or npz[-2:] != b"\0\0":
+        raise ValueError("expected a zip archive ending in an end-of-central-directory record without comment")
+    body = npz[:-2] + _DIGEST.to_bytes(2, "little")
+    return body + hashlib.sha256(body).hexdigest().encode()
+
+
+def is_sealed(data: bytes) -> bool:
+    """Whether ``data`` ends with the checksum :func:`seal` gives it."""
+    return len(data) > _DIGEST and hashlib.sha256(data[:-_DIGEST]).hexdigest().encode() == data[-_DIGEST:]
+
+
+def load(path: Path, key: str) -> Arrays | None:
+    """The arrays cached at ``path`` when the file passes its checksum, reads completely and is of
+    ``key``; None when it is missing or damaged in any way."""
+    try:
+        data = path.read_bytes()
+        if not is_sealed(data):
+            return None
+        with np.load(io.BytesIO(data), allow_pickle=False) as npz:
+            arrays = {name: npz[name] for name in npz.files}
+        stored_key = str(arrays.pop(_KEY))
+    except Exception:  # noqa: BLE001 - any failure to read is damage (module docstring)
+        return None
+    return arrays if stored_key == key else None
+
+
+def _temporary(path: Path) -> Path:
+    return path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex}.tmp")
+
+
+def _writer_gone(tmp: Path) -> bool:
+    """Whether the process named in a temporary file's name no longer runs (or the file is too old
+    to belong to a live write)."""
+    try:
+        if time.time() - tmp.stat().st_mtime > STALE_SECONDS:
+            return True
+        pid = int(tmp.name.split(".")[-3])
+    except (OSError, ValueError, IndexError):
+        return False
+    if pid <= 0 or pid == os.getpid():
+        return False
+    try:
+        os.kill(pid, 0)  # signal 0: only asks whether the process exists
+    except ProcessLookupError:
+        return True
+    except OSError:  # e.g. PermissionError: it exists, under another user
+        pass
+    return False
+
+
+def clean_stale(path: Path) -> None:
+    """Remove temporary files of ``path``'s cache left by writers that no longer run."""
+    for tmp in path.parent.glob(f".{path.name}.*.tmp"):
+        if _writer_gone(tmp):
+            tmp.unlink(missing_ok=True)
+
+
+def store(path: Path, key: str, arrays: Arrays) -> bool:
+    """Write ``arrays`` to ``path`` atomically with ``key``, sealed by its checksum; False (and one
+    :class:`CacheWarning` per folder) when the folder cannot be written."""
+    tmp = _temporary(path)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        buffer = io.BytesIO()
+        np.savez_compressed(buffer, **arrays, **{_KEY: np.array(key)})
+        tmp.write_bytes(seal(buffer.getvalue()))
+        os.replace(tmp, path)
+    except OSError as exc:
+        _discard(tmp)
+        _warn_unwritable(path.parent, exc)
+        return False
+    try:
+        clean_stale(path)
+    except OSError:
+        pass  # cleaning is a courtesy; the cache itself is written
+    return True
+
+
+def _discard(tmp: Path) -> None:
+    try:
+        tmp.unlink(missing_ok=True)
+    except OSError:
+        pass
+
+
+def _warn_unwritable(folder: Path, exc: OSError) -> None:
+    if folder in _warned:
+        return
+    _warned.add(folder)
+    reason = exc.strerror or type(exc).__name__
+    warnings.warn(CacheWarning(f"cache folder {folder} is not writable ({reason}); results are kept in memory "
+                               "and rebuilt next run"), stacklevel=3)
+
+
+def cached(path: Path, key: str, build: Callable[[], Arrays]) -> Arrays:
+    """The arrays cached at ``path`` under ``key``, or ``build()``'s, written to the cache when possible."""
+    found = load(path, key)
+    if found is not None:
+        return found
+    arrays = {name: np.asarray(value) for name, value in build().items()}
+    store(path, key, arrays)
+    return arrays
