@@ -98,7 +98,7 @@ def use() -> None:
 
 def size(name: str) -> tuple[float, float]:
     """The (width, height) in inches of a named size; an unknown name is an error listing the valid ones."""
-    if name not in SIZES:
+    if not isinstance(name, str) or name not in SIZES:
         raise InputError(f"unknown figure size; valid sizes: {', '.join(SIZES)}", field="size", value=name)
     return SIZES[name]
 

@@ -27,6 +27,8 @@ def test_input_error_names_file_line_column_field_and_value():
 def test_unknown_size_and_article_list_the_valid_names():
     with pytest.raises(InputError, match="valid sizes: column, column_tall"):
         style.size("poster")
+    with pytest.raises(InputError, match=r"field 'size': unknown figure size.*\(got \['column'\]\)"):
+        style.size(["column"])  # unhashable: was a bare TypeError
     with pytest.raises(InputError, match="valid articles: solar, platformer, kalman, mcts, hardware, timeline"):
         export.check_article("cooking")
 
