@@ -7,6 +7,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter, MaxNLocator
 
 from article_kit import style
+from article_kit.errors import InputError
 from article_kit.export import register_figure
 
 from .breakeven import break_even_volume, net_profit_curve
@@ -233,7 +234,10 @@ def plot_monte_carlo(model: Product | None = None, n: int = 20_000, seed: int = 
                          "CM's invoice paid on delivery or on net 90/120 terms, then six months of sales.")
 def plot_cash_flow(model: Product | None = None, channel: str = "direct",
                    terms: tuple[int, ...] = (0, 90, 120)) -> Figure:
-    """Cumulative cash against month for several CM payment terms."""
+    """Cumulative cash against month for several CM payment terms in days (one to nine, one line style each)."""
+    if not isinstance(terms, (tuple, list)) or not 1 <= len(terms) <= len(style.LINESTYLES):
+        raise InputError(f"give one to {len(style.LINESTYLES)} payment terms in days, as a tuple",
+                         field="terms", value=terms)
     m = _model(model)
     fig, ax = style.figure("two_column")
     for i, days in enumerate(terms):

@@ -11,6 +11,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+from article_kit.errors import InputError
+
 from .breakeven import break_even_volume
 from .inputs import BOLT_O_PHONES, bolt_o_phones, load
 from .model import Product
@@ -40,6 +42,8 @@ def pro_toml() -> str:
 
 def second_product(folder: Path) -> tuple[Product, dict[str, float], dict[str, float | None]]:
     """Exercise 1: write the Pro's file into ``folder``, load it; return it, net profit and break-even per channel."""
+    if not Path(folder).is_dir():
+        raise InputError("the folder to write the Pro's file into must exist", field="folder", value=str(folder))
     path = Path(folder) / "bolt_o_phones_pro.toml"
     path.write_text(pro_toml(), encoding="utf-8")
     pro = load(path)

@@ -325,3 +325,19 @@ def test_price_below_cost_is_reported_not_an_error():
     cf = cash_flow(m, "retail")
     assert cf.payback_month is None and cf.cumulative[-1] == pytest.approx(float(econ["net_profit"]))
     assert key_months(m, "retail").low < 0
+
+
+def test_cash_flow_figure_wants_a_tuple_of_terms():
+    from article_kit.hardware.figures import plot_cash_flow
+
+    with pytest.raises(InputError, match=r"field 'terms': give one to 9 payment terms in days.*\(got 5\)"):
+        plot_cash_flow(terms=5)  # was a bare TypeError from iterating an int
+    with pytest.raises(InputError, match=r"field 'terms'.*\(got \(\)\)"):
+        plot_cash_flow(terms=())
+
+
+def test_second_product_wants_an_existing_folder(tmp_path):
+    from article_kit.hardware.solutions import second_product
+
+    with pytest.raises(InputError, match=r"field 'folder': .*must exist \(got '.*missing'\)"):
+        second_product(tmp_path / "missing")  # was a bare FileNotFoundError
