@@ -5,7 +5,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from article_kit import ARTICLES, export, paths
+from article_kit import ARTICLES, export, files, paths
 from article_kit.errors import InputError
 
 DESCRIPTION = """\
@@ -26,9 +26,11 @@ commands:
                `python -m article_kit play GAME --help` lists its options
 """
 
-#: The games of ``play``: name -> module with ``main(argv) -> int``.
-GAMES = {"connect4": "article_kit.mcts.match", "tictactoe": "article_kit.mcts.match",
-         "platformer": "article_kit.platformer.play"}
+#: The games of ``play``: name -> (module, the arguments of its ``_parser``); the module has
+#: ``main(argv) -> int`` and ``_parser(*args) -> ArgumentParser``, its option parser.
+GAMES = {"connect4": ("article_kit.mcts.match", ("connect4",)),
+         "tictactoe": ("article_kit.mcts.match", ("tictactoe",)),
+         "platformer": ("article_kit.platformer.play", ())}
 
 
 def _table(rows: list[export.Written]) -> str:
@@ -44,61 +46,108 @@ def _table(rows: list[export.Written]) -> str:
     return "\n".join(lines)
 
 
+class Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line on stderr (``prog: error: ...``) and exit status 2."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
+
+
 def play(argv: list[str]) -> int:
-    """``play GAME [options]``: hand the options to the game's own command line."""
+    """``play GAME [options]``: check the options with the game's own parser, its errors made one line
+    (:class:`Parser`), then hand them to the game's command line, which parses them again, cleanly."""
     import importlib
 
     if not argv or argv[0] not in GAMES:
-        got = argv[0] if argv else "nothing"
-        print(f"python -m article_kit play: error: say which game: {', '.join(GAMES)} (got {got})",
-              file=sys.stderr)
+        got = repr(argv[0]) if argv else "nothing"
+        print(f"python -m article_kit play: error: argument GAME: say which game: {', '.join(GAMES)} "
+              f"(got {got})", file=sys.stderr)
         return 2
-    return importlib.import_module(GAMES[argv[0]]).main(argv)
+    name, parser_args = GAMES[argv[0]]
+    module = importlib.import_module(name)
+    options = module._parser(*parser_args)
+    options.error = Parser.error.__get__(options)  # type: ignore[method-assign]
+    options.parse_args(argv[1:])
+    return module.main(argv)
 
 
-def main(argv: list[str] | None = None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
-    if argv and argv[0] == "play":
-        return play(argv[1:])
-    parser = argparse.ArgumentParser(prog="python -m article_kit", description=DESCRIPTION,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+def _parser() -> Parser:
+    parser = Parser(prog="python -m article_kit", description=DESCRIPTION,
+                    formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("command", choices=["figures", "recordings", "list", "preflight", "print"],
                         help="what to do (see above)")
     parser.add_argument("--article", metavar="NAME",
                         help=f"only this article; one of: {', '.join(ARTICLES)} (default: all)")
-    parser.add_argument("--out", metavar="DIR", type=Path, default=paths.BUILD,
-                        help="output folder (default: build/ in the repository)")
+    parser.add_argument("--out", metavar="DIR", default=str(paths.BUILD),
+                        help="output folder (default: build/ in the repository, or $ARTICLE_KIT_BUILD)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--strict", action="store_true", help="preflight: exit 1 if any figure fails")
-    args = parser.parse_args(argv)
-    try:
-        if args.article:
-            export.check_article(args.article)
-        if args.command == "list":
-            for e in export.figures(args.article):
-                print(f"figure     {e.article}/{e.name} [{e.size}]: {e.caption}")
-            for r in export.recordings(args.article):
-                print(f"recording  {r.article}/{r.name}: {r.caption}")
-            return 0
-        out = args.out.resolve()
-        if args.command == "preflight":
-            results = export.preflight(out, args.article)
-            print(export.preflight_table(results))
-            return 1 if args.strict and not all(r.ok for r in results) else 0
-        if args.command == "print":
-            from article_kit import print_edition
+    return parser
 
-            for path in print_edition.build(out, args.article):
-                print(paths.relative(path))
-            return 0
-        if args.command == "figures":
-            rows = export.export_figures(out, args.article, progress=not args.no_progress)
-        else:
-            rows = export.export_recordings(out, args.article, progress=not args.no_progress)
-    except InputError as err:
-        parser.exit(2, f"{parser.prog}: error: {err}\n")
+
+def _check(args: argparse.Namespace) -> Path | None:
+    """Every option checked before any work starts: the article, then the folder; return the folder.
+
+    ``preflight`` and ``print`` read a build folder, which must hold exported figures; ``figures`` and
+    ``recordings`` write one, which is created if missing; ``list`` uses none (None).
+    """
+    if args.article is not None:
+        export.check_article(args.article)
+    if args.command == "list":
+        return None
+    if args.command in ("preflight", "print"):
+        return export.exported_figures(args.out)
+    return paths.check_folder(args.out)
+
+
+def _as_option(err: InputError) -> InputError:
+    """``err`` with an argument name of the library (``out``, ``article``) shown as the option (``--out``)."""
+    if err.field not in ("out", "article"):
+        return err
+    value = {"value": err.value} if err.has_value else {}
+    return InputError(err.reason, file=err.file, line=err.line, column=err.column, field=f"--{err.field}",
+                      **value)
+
+
+def _run(args: argparse.Namespace, out: Path | None) -> int:
+    """Do the command; print its result."""
+    if args.command == "list":
+        for e in export.figures(args.article):
+            print(f"figure     {e.article}/{e.name} [{e.size}]: {e.caption}")
+        for r in export.recordings(args.article):
+            print(f"recording  {r.article}/{r.name}: {r.caption}")
+        return 0
+    if args.command == "preflight":
+        results = export.preflight(out, args.article)
+        print(export.preflight_table(results))
+        return 1 if args.strict and not all(r.ok for r in results) else 0
+    if args.command == "print":
+        from article_kit import print_edition
+
+        for path in print_edition.build(out, args.article):
+            print(paths.relative(path))
+        return 0
+    export_items = export.export_figures if args.command == "figures" else export.export_recordings
+    rows = export_items(out, args.article, progress=not args.no_progress)
     print(_table(rows) if rows else f"no {args.command} registered")
     return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m article_kit``: a user's mistake is one line on stderr and exit status 2.
+
+    SIGTERM removes the temporary file being written (:func:`files.temporaries_removed_on_sigterm`).
+    """
+    argv = sys.argv[1:] if argv is None else argv
+    if argv and argv[0] == "play":
+        return play(argv[1:])
+    parser = _parser()
+    args = parser.parse_args(argv)
+    try:
+        with files.temporaries_removed_on_sigterm():
+            return _run(args, _check(args))
+    except InputError as err:
+        parser.exit(2, f"{parser.prog}: error: {_as_option(err)}\n")
 
 
 if __name__ == "__main__":

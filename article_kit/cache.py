@@ -17,14 +17,13 @@ city tables) goes through :func:`cached`. The decisions, and why:
   empty or foreign file is the normal case a cache must survive.
 - **Rebuilt on damage.** A missing or damaged file is rebuilt by the caller's ``build`` and the
   result written over it, so the damage lasts one run, never until someone deletes ``build/cache``.
-- **Written atomically.** A write goes to a temporary file in the same folder with a unique name
-  (``.<name>.<pid>.<uuid>.tmp``) and is moved into place with :func:`os.replace`, so a reader sees
-  the old file or the new one, never half of one, and two processes filling the same cold cache at
-  once both succeed (the last rename wins; both files are complete and equal).
+- **Written atomically.** A write goes to a temporary file beside the final one and is moved into
+  place (:func:`article_kit.files.atomic_write`, the naming scheme every writer of the package
+  uses), so a reader sees the old file or the new one, never half of one, and two processes filling
+  the same cold cache at once both succeed (the last rename wins; both files are complete and equal).
 - **Stale temporary files** (a writer killed mid-write) are never read, since only the final name
-  is. After each successful write the folder's temporary files of that cache are removed when their
-  writer's process no longer runs on this machine or they are older than :data:`STALE_SECONDS`; a
-  live writer's file is left alone.
+  is. After each successful write the folder is swept by :func:`article_kit.files.sweep`, whose rule
+  keeps a live writer's file and removes those whose writer no longer runs.
 - **Unwritable folder.** A cache that cannot be written (read-only folder, no permission, the path
   or a parent being a file, a full disk) is not an error: the freshly built result is returned from
   memory and one :class:`CacheWarning` per folder and process says so.
@@ -33,17 +32,13 @@ from __future__ import annotations
 
 import hashlib
 import io
-import os
-import time
-import uuid
 import warnings
 from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 
-#: Temporary files of a cache older than this (seconds) are stale even if their pid is running.
-STALE_SECONDS = 3600.0
+from article_kit.files import atomic_write, sweep
 
 _KEY = "__key__"
 _DIGEST = 64  # hex characters of a SHA-256, the zip comment that ends every cache file
@@ -84,63 +79,23 @@ def load(path: Path, key: str) -> Arrays | None:
     return arrays if stored_key == key else None
 
 
-def _temporary(path: Path) -> Path:
-    return path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex}.tmp")
-
-
-def _writer_gone(tmp: Path) -> bool:
-    """Whether the process named in a temporary file's name no longer runs (or the file is too old
-    to belong to a live write)."""
-    try:
-        if time.time() - tmp.stat().st_mtime > STALE_SECONDS:
-            return True
-        pid = int(tmp.name.split(".")[-3])
-    except (OSError, ValueError, IndexError):
-        return False
-    if pid <= 0 or pid == os.getpid():
-        return False
-    try:
-        os.kill(pid, 0)  # signal 0: only asks whether the process exists
-    except ProcessLookupError:
-        return True
-    except OSError:  # e.g. PermissionError: it exists, under another user
-        pass
-    return False
-
-
-def clean_stale(path: Path) -> None:
-    """Remove temporary files of ``path``'s cache left by writers that no longer run."""
-    for tmp in path.parent.glob(f".{path.name}.*.tmp"):
-        if _writer_gone(tmp):
-            tmp.unlink(missing_ok=True)
-
-
 def store(path: Path, key: str, arrays: Arrays) -> bool:
     """Write ``arrays`` to ``path`` atomically with ``key``, sealed by its checksum; False (and one
     :class:`CacheWarning` per folder) when the folder cannot be written."""
-    tmp = _temporary(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         buffer = io.BytesIO()
         np.savez_compressed(buffer, **arrays, **{_KEY: np.array(key)})
-        tmp.write_bytes(seal(buffer.getvalue()))
-        os.replace(tmp, path)
+        with atomic_write(path) as tmp:
+            tmp.write_bytes(seal(buffer.getvalue()))
     except OSError as exc:
-        _discard(tmp)
         _warn_unwritable(path.parent, exc)
         return False
     try:
-        clean_stale(path)
+        sweep(path.parent)
     except OSError:
-        pass  # cleaning is a courtesy; the cache itself is written
+        pass  # sweeping is a courtesy; the cache itself is written
     return True
-
-
-def _discard(tmp: Path) -> None:
-    try:
-        tmp.unlink(missing_ok=True)
-    except OSError:
-        pass
 
 
 def _warn_unwritable(folder: Path, exc: OSError) -> None:

@@ -18,6 +18,7 @@ from __future__ import annotations
 import base64
 import html
 import io
+import numbers
 from collections.abc import Iterable, Sequence
 from typing import Any
 
@@ -54,6 +55,11 @@ class FigureOutput:
                  width: int | None = None) -> None:
         if not isinstance(fig, Figure):
             raise InputError("display.figure needs a matplotlib Figure", field="fig", value=type(fig).__name__)
+        for arg, text in (("caption", caption), ("alt", alt)):
+            if not isinstance(text, str):
+                raise InputError(f"the {arg} is text (a str)", field=arg, value=text)
+        if width is not None and (isinstance(width, bool) or not isinstance(width, numbers.Integral) or width <= 0):
+            raise InputError("a display width is a positive whole number of CSS pixels", field="width", value=width)
         if not alt.strip():
             raise InputError("every figure needs alt text that says what it shows", field="alt", value=alt)
         self.number = _check_number(number)
@@ -61,7 +67,7 @@ class FigureOutput:
         self.alt = alt.strip()
         self.name = name
         inches = float(fig.get_size_inches()[0])
-        self.width = int(width or min(MAX_WIDTH, round(inches * SCREEN_PPI)))
+        self.width = int(width) if width is not None else min(MAX_WIDTH, round(inches * SCREEN_PPI))
         self.png = _png(fig, dpi=self.width * DENSITY / inches)
 
     @property
@@ -99,7 +105,7 @@ def registered(article: str, name: str, number: str, alt: str, **kwargs: Any) ->
     it as Figure ``number`` with its registered caption, so the notebook and the print edition agree."""
     from article_kit import export
 
-    entries = {e.name: e for e in export.figures(article)}
+    entries = {e.name: e for e in export.figures(export.check_article(article))}
     if name not in entries:
         raise InputError(f"no such {article} figure; known: {', '.join(entries)}", field="name", value=name)
     entry = entries[name]
@@ -107,18 +113,36 @@ def registered(article: str, name: str, number: str, alt: str, **kwargs: Any) ->
     return figure(fig, number, entry.caption, alt, name=f"{article}/{name}")
 
 
+def _cells(items: Any, field: str) -> list:
+    """``items`` as a list if it is a sequence of values (not one string); else an InputError naming ``field``."""
+    if isinstance(items, (str, bytes)) or not isinstance(items, Iterable):
+        raise InputError("expected a sequence of values, not a single value", field=field, value=items)
+    return list(items)
+
+
+def _cell_index(cell: Any, rows: int, columns: int) -> tuple[int, int]:
+    """A marked cell ``(row, column)``, 0-based, checked to lie in the table's body."""
+    ok = (isinstance(cell, tuple | list) and len(cell) == 2
+          and all(isinstance(v, numbers.Integral) and not isinstance(v, bool) for v in cell))
+    if not ok or not (0 <= cell[0] < rows and 0 <= cell[1] < columns):
+        raise InputError(f"a marked cell is (row, column) with 0 <= row < {rows} and 0 <= column < {columns}",
+                         field="marked", value=cell)
+    return int(cell[0]), int(cell[1])
+
+
 class TableOutput:
     """Rows shown as an HTML table, with wrong cells marked, and a fixed-width text fallback."""
 
     def __init__(self, header: Sequence[str], rows: Iterable[Sequence[Any]], *, caption: str | None = None,
                  marked: Iterable[tuple[int, int]] = (), notes: str | None = None) -> None:
-        self.header = [str(h) for h in header]
-        self.rows = [["" if v is None else str(v) for v in row] for row in rows]
+        self.header = [str(h) for h in _cells(header, "header")]
+        self.rows = [["" if v is None else str(v) for v in _cells(row, f"rows[{i}]")]
+                     for i, row in enumerate(_cells(rows, "rows"))]
         for i, row in enumerate(self.rows):
             if len(row) != len(self.header):
                 raise InputError(f"table row {i} has {len(row)} cells for {len(self.header)} columns",
                                  field="rows", value=row)
-        self.marked = {(int(r), int(c)) for r, c in marked}
+        self.marked = {_cell_index(m, len(self.rows), len(self.header)) for m in _cells(marked, "marked")}
         self.caption = caption
         self.notes = notes
 

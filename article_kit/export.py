@@ -8,18 +8,20 @@ and write its recordings (in ``article_kit/<article>/recordings.py``)::
 
 The notebooks call the same functions. :func:`export_figures` writes every registered figure as PDF,
 SVG and PNG (300 dpi) under ``<out>/figures/<article>/``, each file written to a temporary name and
-then renamed, so an interrupted export never leaves half a figure; :func:`contact_sheet` lays them
-out with captions and sizes for print review, in colour (``index.pdf``) and in greyscale
-(``index-grey.pdf``, the same pages in luminance, as a black-and-white printer shows them).
-:func:`preflight` reads the PDFs back and checks them against the print rules; :func:`colour_alone`
-finds series that differ by colour alone. The same code writes the same bytes (no dates in PDFs,
-a fixed SVG hash salt).
+then renamed (:func:`article_kit.files.atomic_write`), so an interrupted export never leaves half a figure, and every
+export run first sweeps the stale temporary files a killed run left (:func:`article_kit.files.sweep`, with the rule that
+keeps concurrent runs apart); :func:`contact_sheet` lays them out with captions and sizes for print
+review, in colour (``index.pdf``) and in greyscale (``index-grey.pdf``, the same pages in luminance,
+as a black-and-white printer shows them). :func:`preflight` reads the PDFs back and checks them
+against the print rules; :func:`colour_alone` finds series that differ by colour alone. The same
+code writes the same bytes (no dates in PDFs, a fixed SVG hash salt).
 """
 from __future__ import annotations
 
 import importlib
 import importlib.util
 import os
+import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -27,8 +29,9 @@ from typing import Any
 
 from matplotlib.figure import Figure
 
-from article_kit import ARTICLES, style
+from article_kit import ARTICLES, paths, style
 from article_kit.errors import InputError
+from article_kit.files import atomic_write, prepare, writing_into
 
 FORMATS = ("pdf", "svg", "png")
 PNG_DPI = 300
@@ -79,8 +82,11 @@ _RECORDINGS: dict[str, RecordingEntry] = {}
 
 
 def check_article(article: str) -> str:
-    """Return ``article`` if it names an article; otherwise an error listing the valid names."""
-    if article not in ARTICLES:
+    """Return ``article`` if it names an article; otherwise an error listing the valid names.
+
+    "All articles" is ``None`` where a function offers it, never an empty string (that would be a guess).
+    """
+    if not isinstance(article, str) or article not in ARTICLES:
         raise InputError(f"unknown article; valid articles: {', '.join(ARTICLES)}", field="article", value=article)
     return article
 
@@ -117,7 +123,7 @@ def register_recording(article: str, name: str, *, caption: str) -> Callable:
 
 def load(article: str | None = None) -> list[str]:
     """Import the figure and recording modules of one article (or all); return the article names."""
-    names = [check_article(article)] if article else list(ARTICLES)
+    names = list(ARTICLES) if article is None else [check_article(article)]
     for a in names:
         for module in ("figures", "recordings"):
             qualified = f"article_kit.{a}.{module}"
@@ -142,23 +148,14 @@ def recordings(article: str | None = None) -> list[RecordingEntry]:
     return [e for a in names for e in _RECORDINGS.values() if e.article == a]
 
 
-def atomic_path(path: Path) -> Path:
-    """A temporary name beside ``path`` (same folder, so the final rename is atomic)."""
-    return path.with_name(f".{path.stem}.tmp{os.getpid()}{path.suffix}")
-
-
 def save(fig: Figure, stem: Path, formats: tuple[str, ...] = FORMATS) -> list[Path]:
     """Write ``fig`` as ``stem.<format>`` for each format, atomically, reproducibly; return the paths."""
     stem.parent.mkdir(parents=True, exist_ok=True)
     written = []
     for fmt in formats:
         final = stem.with_name(f"{stem.name}.{fmt}")
-        tmp = atomic_path(final)
-        try:
+        with atomic_write(final) as tmp:
             fig.savefig(tmp, format=fmt, dpi=PNG_DPI, metadata=_METADATA[fmt])
-            os.replace(tmp, final)
-        finally:
-            tmp.unlink(missing_ok=True)
         written.append(final)
     return written
 
@@ -183,37 +180,47 @@ def _progress(items: list, desc: str, show: bool):
 
 
 def export_figures(out: Path, article: str | None = None, progress: bool = True) -> list[Written]:
-    """Draw and save every registered figure under ``out/figures/<article>/``, then the contact sheet."""
+    """Draw and save every registered figure under ``out/figures/<article>/``, then the contact sheet.
+
+    ``out`` is checked first (:func:`article_kit.paths.check_folder`); the folders written to are
+    swept of stale temporary files (:func:`article_kit.files.sweep`); an OSError writing under ``out`` is an InputError
+    naming the file (:func:`article_kit.files.writing_into`).
+    """
+    out = paths.check_folder(out)
     entries = figures(article)
     done = []
-    bar = _progress(entries, "figures", progress)
-    for entry in bar:
-        if progress:
-            bar.set_postfix_str(f"{entry.article}/{entry.name}")
-        fig = entry.draw()
-        paths = save(fig, out / "figures" / entry.article / entry.name)
-        done.append(Written(entry.article, entry.name, "figure", tuple(paths), entry.size))
-    if entries:
-        for grey, stem in ((False, "index"), (True, "index-grey")):
-            sheet = out / "figures" / (f"{stem}.pdf" if article is None else f"{article}/{stem}.pdf")
-            contact_sheet(entries, out / "figures", sheet, grey=grey)
-            done.append(Written(article or "all", sheet.stem, "contact sheet", (sheet,)))
+    with writing_into(out):
+        prepare(out / "figures", *sorted({out / "figures" / e.article for e in entries}))
+        bar = _progress(entries, "figures", progress)
+        for entry in bar:
+            if progress:
+                bar.set_postfix_str(f"{entry.article}/{entry.name}")
+            fig = entry.draw()
+            written = save(fig, out / "figures" / entry.article / entry.name)
+            done.append(Written(entry.article, entry.name, "figure", tuple(written), entry.size))
+        if entries:
+            for grey, stem in ((False, "index"), (True, "index-grey")):
+                sheet = out / "figures" / (f"{stem}.pdf" if article is None else f"{article}/{stem}.pdf")
+                contact_sheet(entries, out / "figures", sheet, grey=grey)
+                done.append(Written(article or "all", sheet.stem, "contact sheet", (sheet,)))
     return done
 
 
 def export_recordings(out: Path, article: str | None = None, progress: bool = True) -> list[Written]:
-    """Write every registered recording as ``out/recordings/<name>.rrd``."""
+    """Write every registered recording as ``out/recordings/<name>.rrd`` (checks as :func:`export_figures`)."""
+    out = paths.check_folder(out)
     entries = recordings(article)
     folder = out / "recordings"
-    folder.mkdir(parents=True, exist_ok=True)
     done = []
-    bar = _progress(entries, "recordings", progress)
-    for entry in bar:
-        path = folder / f"{entry.name}.rrd"
-        entry.func(path)
-        if not path.is_file():
-            raise RuntimeError(f"recording {entry.name}: {entry.func.__qualname__} wrote no file")
-        done.append(Written(entry.article, entry.name, "recording", (path,)))
+    with writing_into(out):
+        prepare(folder)
+        bar = _progress(entries, "recordings", progress)
+        for entry in bar:
+            path = folder / f"{entry.name}.rrd"
+            entry.func(path)
+            if not path.is_file():
+                raise RuntimeError(f"recording {entry.name}: {entry.func.__qualname__} wrote no file")
+            done.append(Written(entry.article, entry.name, "recording", (path,)))
     return done
 
 
@@ -243,31 +250,26 @@ def contact_sheet(entries: list[FigureEntry], figure_dir: Path, out: Path, grey:
 
     page_w, margin = 8.5, 0.75
     out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = atomic_path(out)
-    try:
-        with PdfPages(tmp, metadata=_METADATA["pdf"]) as pdf:
-            for entry in entries:
-                w, h = style.size(entry.size)
-                page_h = max(11.0, h + 2.8)
-                page = Figure(figsize=(page_w, page_h))
-                page.text(margin / page_w, 1 - margin / page_h, f"{entry.article} / {entry.name}",
-                          fontsize=12, weight="bold", va="top")
-                page.text(margin / page_w, 1 - (margin + 0.3) / page_h,
-                          f"{entry.size}: {w:g} x {h:g} in" + (", greyscale (luminance)" if grey else ""),
-                          fontsize=9, va="top")
-                top = margin + 0.7
-                ax = page.add_axes((margin / page_w, 1 - (top + h) / page_h, w / page_w, h / page_h))
-                image = mpimg.imread(figure_dir / entry.article / f"{entry.name}.png")
-                if grey:
-                    image = luminance(image)
-                ax.imshow(image, cmap="gray", vmin=0, vmax=1, interpolation="none")
-                ax.set_axis_off()
-                page.text(margin / page_w, 1 - (top + h + 0.25) / page_h,
-                          "\n".join(textwrap.wrap(entry.caption, 100)), fontsize=9, va="top")
-                pdf.savefig(page)
-        os.replace(tmp, out)
-    finally:
-        tmp.unlink(missing_ok=True)
+    with atomic_write(out) as tmp, PdfPages(tmp, metadata=_METADATA["pdf"]) as pdf:
+        for entry in entries:
+            w, h = style.size(entry.size)
+            page_h = max(11.0, h + 2.8)
+            page = Figure(figsize=(page_w, page_h))
+            page.text(margin / page_w, 1 - margin / page_h, f"{entry.article} / {entry.name}",
+                      fontsize=12, weight="bold", va="top")
+            page.text(margin / page_w, 1 - (margin + 0.3) / page_h,
+                      f"{entry.size}: {w:g} x {h:g} in" + (", greyscale (luminance)" if grey else ""),
+                      fontsize=9, va="top")
+            top = margin + 0.7
+            ax = page.add_axes((margin / page_w, 1 - (top + h) / page_h, w / page_w, h / page_h))
+            image = mpimg.imread(figure_dir / entry.article / f"{entry.name}.png")
+            if grey:
+                image = luminance(image)
+            ax.imshow(image, cmap="gray", vmin=0, vmax=1, interpolation="none")
+            ax.set_axis_off()
+            page.text(margin / page_w, 1 - (top + h + 0.25) / page_h,
+                      "\n".join(textwrap.wrap(entry.caption, 100)), fontsize=9, va="top")
+            pdf.savefig(page)
     return out
 
 
@@ -340,7 +342,11 @@ def preflight_pdf(path: Path, size: str, article: str = "", name: str = "") -> P
     if not path.is_file():
         return Preflight(article, name, path, size, None, "", 0, None, 0, (), 0, ("not exported",))
     want_w, want_h = (72 * v for v in style.size(size))
-    with pymupdf.open(path) as doc:
+    try:
+        doc = pymupdf.open(path, filetype="pdf")
+    except (pymupdf.FileDataError, RuntimeError) as err:
+        raise InputError(f"not a readable PDF: {err}", file=path) from err
+    with doc:
         if doc.page_count != 1:
             problems.append(f"{doc.page_count} pages, expected 1")
         page = doc[0]
@@ -413,11 +419,23 @@ def preflight_pdf(path: Path, size: str, article: str = "", name: str = "") -> P
                      tuple(sorted(set(fonts))), outside, tuple(problems))
 
 
+def exported_figures(out: Path, field: str = "out") -> Path:
+    """``out`` checked as a build folder holding exported figures (``out/figures``); return ``out``."""
+    out = paths.check_folder(out, field=field, must_exist=True)
+    if not (out / "figures").is_dir():
+        raise InputError(f"no exported figures in {out} (no figures folder): run "
+                         "`python -m article_kit figures` first", field=field, value=str(out))
+    return out
+
+
 def preflight(out: Path, article: str | None = None) -> list[Preflight]:
     """Preflight every registered figure's exported PDF under ``out/figures/``, worst first.
 
     "Worst" orders failing figures before passing ones, then by smallest text, then thinnest stroke.
+    ``out`` must hold a ``figures`` folder (an export run's); a figure missing in it is reported as
+    "not exported", a missing folder is an InputError (nothing was exported there at all).
     """
+    out = exported_figures(out)
     results = [preflight_pdf(out / "figures" / e.article / f"{e.name}.pdf", e.size, e.article, e.name)
                for e in figures(article)]
 

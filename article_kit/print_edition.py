@@ -24,14 +24,13 @@ from __future__ import annotations
 
 import base64
 import json
-import os
 import re
-import shutil
 from dataclasses import dataclass, field
 from html.parser import HTMLParser
 from pathlib import Path
 
-from article_kit import ARTICLES, export, paths
+from article_kit import ARTICLES, export, files, paths
+from article_kit.errors import InputError
 from article_kit.nbtools import single_escape
 
 TEMPLATE = paths.ROOT / "print" / "book.typ"
@@ -235,8 +234,7 @@ class Chapter:
     def asset(self, b64: str, stem: str) -> str:
         """Write a PNG from a notebook output under ``print/assets/``; return its path from the Typst root."""
         self.assets.mkdir(parents=True, exist_ok=True)
-        path = self.assets / f"{stem}.png"
-        path.write_bytes(base64.b64decode(b64))
+        path = files.write_atomic(self.assets / f"{stem}.png", base64.b64decode(b64))
         return "/" + path.relative_to(self.out).as_posix()
 
     def typst(self) -> str:
@@ -248,7 +246,8 @@ class Chapter:
 def _figure_pdf(out: Path, name: str) -> Path:
     path = out / "figures" / f"{name}.pdf"
     if not path.is_file():
-        raise FileNotFoundError(f"{paths.relative(path)} is missing: export the figures first (make figures)")
+        raise InputError("the figure is not exported: export the figures first (make figures)",
+                         file=path, field="out", value=str(out))
     return path
 
 
@@ -443,42 +442,45 @@ def compile_pdf(source: Path, pdf: Path, root: Path) -> Path:
     """Compile a Typst file to ``pdf`` (atomically), with the fonts of :func:`font_paths` only."""
     import typst
 
-    tmp = export.atomic_path(pdf)
-    try:
+    with files.atomic_write(pdf) as tmp:
         typst.compile(str(source), output=str(tmp), root=str(root), font_paths=font_paths(),
                       ignore_system_fonts=True, timestamp=TIMESTAMP)
-        os.replace(tmp, pdf)
-    finally:
-        tmp.unlink(missing_ok=True)
     return pdf
 
 
 def build(out: Path, article: str | None = None) -> list[Path]:
     """Write the book (all articles) and the per-article PDFs under ``out/print/``; return the PDFs.
 
-    With ``article``, only that article's PDF. The figures must have been exported under ``out/figures``.
+    With ``article``, only that article's PDF. The figures must have been exported under ``out/figures``
+    (checked first, :func:`article_kit.export.exported_figures`); every file is written atomically,
+    the folders written to are swept of stale temporary files, and an OSError writing under ``out`` is
+    an InputError naming the file.
     """
-    names = [export.check_article(article)] if article else list(ARTICLES)
+    out = export.exported_figures(out)
+    names = list(ARTICLES) if article is None else [export.check_article(article)]
     folder = out / "print"
     src = folder / "src"
-    for name in names:  # pictures of a previous build of these articles
-        for old in (folder / "assets").glob(f"{name}-*.png"):
-            old.unlink()
-    src.mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(TEMPLATE, folder / "book.typ")
-    (src / "sources.typ").write_text('#import "../book.typ": *\n\n' + sources_typst(), encoding="utf-8")
-    written = []
-    for name in names:
-        ch = chapter(name, out)
-        (src / f"{name}.typ").write_text('#import "../book.typ": *\n\n' + ch.typst(), encoding="utf-8")
-        main = folder / f"{name}.typ"
-        main.write_text(_document([f"src/{name}.typ", "src/sources.typ"], ARTICLES[name].title,
-                                  f"After the article by {ARTICLES[name].author}: {ARTICLES[name].summary}",
-                                  first=ch.number), encoding="utf-8")
-        written.append(compile_pdf(main, folder / f"{name}.pdf", out))
-    if article is None:
-        main = folder / "article_kit.typ"
-        main.write_text(_document([f"src/{n}.typ" for n in names] + ["src/sources.typ"], TITLE, SUBTITLE),
-                        encoding="utf-8")
-        written.insert(0, compile_pdf(main, folder / "article_kit.pdf", out))
+    with files.writing_into(out):
+        files.prepare(folder, src, folder / "assets")
+        for name in names:  # pictures of a previous build of these articles
+            for old in (folder / "assets").glob(f"{name}-*.png"):
+                old.unlink(missing_ok=True)
+        files.write_atomic(folder / "book.typ", TEMPLATE.read_bytes())
+        files.write_atomic(src / "sources.typ", '#import "../book.typ": *\n\n' + sources_typst())
+        written = [_article_pdf(name, out) for name in names]
+        if article is None:
+            main = files.write_atomic(folder / "article_kit.typ", _document(
+                [f"src/{n}.typ" for n in names] + ["src/sources.typ"], TITLE, SUBTITLE))
+            written.insert(0, compile_pdf(main, folder / "article_kit.pdf", out))
     return written
+
+
+def _article_pdf(name: str, out: Path) -> Path:
+    """Typeset the chapter of article ``name`` and its own PDF ``out/print/<name>.pdf``."""
+    folder = out / "print"
+    ch = chapter(name, out)
+    files.write_atomic(folder / "src" / f"{name}.typ", '#import "../book.typ": *\n\n' + ch.typst())
+    main = files.write_atomic(folder / f"{name}.typ", _document(
+        [f"src/{name}.typ", "src/sources.typ"], ARTICLES[name].title,
+        f"After the article by {ARTICLES[name].author}: {ARTICLES[name].summary}", first=ch.number))
+    return compile_pdf(main, folder / f"{name}.pdf", out)

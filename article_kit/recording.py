@@ -35,7 +35,7 @@ import rerun as rr  # noqa: E402
 import rerun.blueprint as rrb  # noqa: E402
 
 from article_kit import paths  # noqa: E402
-from article_kit.export import atomic_path  # noqa: E402
+from article_kit.files import atomic_write, sweep, write_atomic  # noqa: E402
 from article_kit.paths import relative  # noqa: E402
 
 #: Container kinds of the blueprint, by the number rerun stores (``ContainerKind``).
@@ -57,7 +57,8 @@ def blueprint(root: rrb.Container | rrb.View, *, timeline: str, fps: float | Non
 @contextlib.contextmanager
 def open_recording(path: str | Path, application_id: str,
                    layout: rrb.Blueprint | None = None) -> Iterator[rr.RecordingStream]:
-    """A recording stream saved to ``path`` (atomically) when the ``with`` block ends.
+    """A recording stream saved to ``path`` when the ``with`` block ends, atomically
+    (:func:`article_kit.files.atomic_write`: an error or SIGTERM in the block leaves no file).
 
     ``application_id`` names the recording in the viewer (letters, digits, ``_`` and ``-``; a ``/``
     is turned into ``_``). The recording id is derived from the file name, so that re-exporting a
@@ -66,18 +67,15 @@ def open_recording(path: str | Path, application_id: str,
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = atomic_path(path)
-    rec = rr.RecordingStream(application_id.replace("/", "_"), recording_id=path.stem)
-    rec.save(tmp)
-    try:
+    with atomic_write(path) as tmp:
+        open(tmp, "xb").close()  # an unwritable folder is an OSError naming the file, not rerun's error
+        rec = rr.RecordingStream(application_id.replace("/", "_"), recording_id=path.stem)
+        rec.save(tmp)
         if layout is not None:
             rec.send_blueprint(layout, make_active=True, make_default=True)
         yield rec
         rec.flush()
         rec.disconnect()
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
 
 
 @dataclass(frozen=True)
@@ -419,12 +417,12 @@ def viewer_assets() -> Path:
     if stamp.is_file() and stamp.read_text() == version and (dest / "mount.js").read_text() == mount:
         return dest
     dest.mkdir(parents=True, exist_ok=True)
+    sweep(dest)
     for name in ("widget.js", "re_viewer_bg.wasm", "widget.css"):
-        tmp = atomic_path(dest / name)
-        shutil.copyfile(static / name, tmp)
-        os.replace(tmp, dest / name)
-    (dest / "mount.js").write_text(mount)
-    stamp.write_text(version)
+        with atomic_write(dest / name) as tmp:
+            shutil.copyfile(static / name, tmp)
+    write_atomic(dest / "mount.js", mount)
+    write_atomic(stamp, version)
     return dest
 
 

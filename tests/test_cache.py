@@ -280,21 +280,23 @@ def _dead_pid() -> int:
 
 
 def test_stale_temporary_files_are_ignored_and_cleaned(tmp_path):
+    # the rule is files.sweep's: a dead writer's file goes, so does one older than its (live) pid's
+    # process (the pid was reused); a live writer's file stays, whichever cache it belongs to
     path = tmp_path / "solar" / "grid.npz"
     path.parent.mkdir(parents=True)
-    dead = path.with_name(f".{path.name}.{_dead_pid()}.0123abcd.tmp")
+    dead = path.with_name(f".grid.tmp{_dead_pid()}-1.npz")
     dead.write_bytes(b"PK\x03\x04 half of a zip from a killed writer")
-    old = path.with_name(f".{path.name}.{os.getppid()}.4567ef.tmp")      # a live pid, but hours old
-    old.write_bytes(b"")
-    os.utime(old, (0, 0))
-    live = path.with_name(f".{path.name}.{os.getppid()}.89abcd.tmp")     # a live writer: left alone
+    reused = path.with_name(f".grid.tmp{os.getppid()}-2.npz")   # written in 1970, before its pid started
+    reused.write_bytes(b"")
+    os.utime(reused, (0, 0))
+    live = path.with_name(f".grid.tmp{os.getppid()}-3.npz")     # a live writer: left alone
     live.write_bytes(b"")
-    other = path.with_name(".other.npz.1.ff.tmp")                         # another cache's file
+    other = path.with_name(f".other.tmp{os.getppid()}-4.npz")   # another cache's live writer
     other.write_bytes(b"")
     assert cache.load(path, "k") is None                     # the temp files are never read
     out = cache.cached(path, "k", lambda: {"a": np.arange(5)})
     np.testing.assert_array_equal(out["a"], np.arange(5))
-    assert not dead.exists() and not old.exists()
+    assert not dead.exists() and not reused.exists()
     assert live.exists() and other.exists()
     assert cache.load(path, "k") is not None
 
@@ -315,7 +317,7 @@ def test_killed_writer_leaves_only_a_temporary_file(tmp_path):
     """)
     proc = subprocess.run([sys.executable, "-c", script], capture_output=True, timeout=60)
     assert proc.returncode != 0
-    left = list(tmp_path.glob(".grid.npz.*.tmp"))
+    left = list(tmp_path.glob(".grid.tmp*.npz"))
     assert len(left) == 1 and not path.exists()
     np.testing.assert_array_equal(cache.cached(path, "k", lambda: {"a": np.arange(5)})["a"], np.arange(5))
     assert list(tmp_path.iterdir()) == [path]
