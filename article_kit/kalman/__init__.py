@@ -5,6 +5,8 @@
   all batched over leading dimensions.
 - :mod:`.ekf`: :class:`ExtendedKalmanFilter`; :mod:`.landmark`: its range-and-bearing example.
 - :mod:`.consistency`: NEES, NIS and chi-square bounds.
+- :mod:`.checks`: the input checks every public function applies; :mod:`.divergence`: the checks of every
+  step's results, which raise :class:`FilterDiverged` for inf, NaN or a covariance that is no longer one.
 - :mod:`.models`: the article's robot and a simulator; :mod:`.scenario`: the runs the notebook shows.
 - :mod:`.figures` and :mod:`.recordings`: the pictures and rerun recordings (they import the above,
   never the other way round).
@@ -13,6 +15,7 @@
   :mod:`.solutions` (worked exercises).
 """
 from article_kit.kalman.consistency import Consistency, chi2_bounds, consistency, log_likelihood, nees, nis
+from article_kit.kalman.divergence import FilterDiverged
 from article_kit.kalman.ekf import ExtendedKalmanFilter
 from article_kit.kalman.gaussian import ellipse, gaussian_product, multiply, mvn_pdf, pdf, product_scale
 from article_kit.kalman.landmark import (landmark_tracker, range_bearing, range_bearing_jacobian,
@@ -21,7 +24,7 @@ from article_kit.kalman.linear import History, KalmanFilter, inv_spd, predict, u
 from article_kit.kalman.models import LinearModel, constant_velocity, robot, simulate
 
 __all__ = [
-    "Consistency", "ExtendedKalmanFilter", "History", "KalmanFilter", "LinearModel",
+    "Consistency", "ExtendedKalmanFilter", "FilterDiverged", "History", "KalmanFilter", "LinearModel",
     "chi2_bounds", "consistency", "constant_velocity", "ellipse", "gaussian_product", "inv_spd",
     "landmark_tracker", "log_likelihood", "multiply", "mvn_pdf", "nees", "nis", "pdf", "predict",
     "product_scale", "range_bearing", "range_bearing_jacobian", "range_bearing_residual", "robot",

@@ -5,9 +5,18 @@ Every public function converts its arguments here once: to float arrays, with th
 (semi-)definite. Leading dimensions are batch dimensions and must broadcast against each other.
 A failed check raises :class:`article_kit.errors.InputError` (a ``ValueError``) naming the argument,
 the shape it should have had and the shape it had.
+
+Design decisions: an array argument is real numbers, given as a numpy array or (nested) sequence of
+integers or floats; booleans, complex numbers (numpy would drop the imaginary part), strings (numpy
+would parse ``"1.5"``), Python objects (``None``, ``Fraction``...) and ragged nested lists are
+errors, not converted. A scalar parameter (a count, a standard deviation, a confidence) is a real
+Python or numpy number, not a string, a bool or an array; a count may be an integral float (``3.0``).
 """
 from __future__ import annotations
 
+import math
+import numbers
+import reprlib
 from typing import Any
 
 import numpy as np
@@ -24,13 +33,72 @@ def _shape_text(dims: tuple[int, ...]) -> str:
     return "(..., " + ", ".join(str(d) for d in dims) + ")" if dims else "(...)"
 
 
+#: What a numpy dtype kind that is not a real number holds, for the message.
+_NOT_REAL = {"b": "booleans", "c": "complex numbers", "U": "strings", "S": "bytes", "O": "Python objects",
+             "M": "dates", "m": "time spans", "V": "records"}
+
+
+_REPR = reprlib.Repr()
+_REPR.maxstring = _REPR.maxother = 40
+_REPR.maxlist = _REPR.maxtuple = 4
+
+
+class _Shown:
+    """A value shown abridged (``reprlib``) in an error message: a long list is not printed whole."""
+
+    __slots__ = ("text",)
+
+    def __init__(self, value: Any) -> None:
+        self.text = _REPR.repr(value)
+
+    def __repr__(self) -> str:
+        return self.text
+
+
+def _short(value: Any) -> _Shown:
+    return _Shown(value)
+
+
 def array(value: Any, name: str) -> np.ndarray:
-    """``value`` as a float64 array; anything non-numeric is an error naming ``name``."""
+    """``value`` as a float64 array; anything but real numbers is an error naming ``name``."""
+    if type(value) is np.ndarray and value.dtype == np.float64:
+        return value
     try:
-        out = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise InputError(f"not a numeric array ({exc})", field=name) from None
-    return out
+        a = np.asarray(value)
+    except (TypeError, ValueError):
+        raise InputError("not a numeric array: a ragged nested sequence (its rows differ in length or depth); "
+                         "expected a rectangular array of real numbers", field=name, value=_short(value)) from None
+    if a.dtype.kind not in "fiu":
+        what = _NOT_REAL.get(a.dtype.kind, f"dtype {a.dtype}")
+        raise InputError(f"not a numeric array: expected real numbers, got {what} (dtype {a.dtype})",
+                         field=name, value=_short(value))
+    return a.astype(np.float64, copy=False)
+
+
+def real(value: Any, name: str) -> float:
+    """A finite real number: a Python or numpy int or float (not a bool, a string or an array)."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise InputError(f"expected a real number, got {type(value).__name__}", field=name, value=value)
+    v = float(value)
+    if not math.isfinite(v):
+        raise InputError("must be a finite number", field=name, value=value)
+    return v
+
+
+def positive(value: Any, name: str) -> float:
+    """A positive finite real number (see :func:`real`)."""
+    v = real(value, name)
+    if v <= 0.0:
+        raise InputError("must be a positive finite number", field=name, value=value)
+    return v
+
+
+def count(value: Any, name: str, what: str = "must be a positive integer", least: int = 1) -> int:
+    """An integer of at least ``least`` (an integral float such as ``3.0`` counts); ``what`` is the message."""
+    v = real(value, name) if not isinstance(value, numbers.Integral) or isinstance(value, (bool, np.bool_)) else value
+    if int(v) != v or v < least:
+        raise InputError(what, field=name, value=value)
+    return int(v)
 
 
 def finite(a: np.ndarray, name: str) -> np.ndarray:

@@ -29,8 +29,9 @@ def _logdet(S: np.ndarray) -> np.ndarray:
     m = S.shape[-1]
     if m == 1:
         return np.log(S[..., 0, 0])
-    if m == 2:
-        return np.log(S[..., 0, 0] * S[..., 1, 1] - S[..., 0, 1] * S[..., 1, 0])
+    if m == 2:  # log a + log of the pivot d - b^2 / a: no product of two entries to overflow (see inv_spd)
+        a, b = S[..., 0, 0], S[..., 0, 1]
+        return np.log(a) + np.log(S[..., 1, 1] - b * (b / a))
     return np.linalg.slogdet(S)[1]
 
 
@@ -75,13 +76,11 @@ def log_likelihood(y: Any, S: Any, S_inv: np.ndarray | None = None) -> np.ndarra
 
 def chi2_bounds(dof: int, runs: int = 1, confidence: float = 0.95) -> tuple[float, float]:
     """Two-sided ``confidence`` interval for the mean of ``runs`` independent chi-square(``dof``) values."""
-    if int(dof) != dof or dof < 1:
-        raise InputError("degrees of freedom must be a positive integer", field="dof", value=dof)
-    if int(runs) != runs or runs < 1:
-        raise InputError("the number of runs must be a positive integer", field="runs", value=runs)
-    if not 0.0 < confidence < 1.0:
+    dof = checks.count(dof, "dof", "degrees of freedom must be a positive integer")
+    runs = checks.count(runs, "runs", "the number of runs must be a positive integer")
+    if not 0.0 < checks.real(confidence, "confidence") < 1.0:
         raise InputError("confidence must lie strictly between 0 and 1", field="confidence", value=confidence)
-    k = int(dof) * int(runs)
+    k = dof * runs
     alpha = 1.0 - confidence
     return float(stats.chi2.ppf(alpha / 2, k) / runs), float(stats.chi2.ppf(1 - alpha / 2, k) / runs)
 

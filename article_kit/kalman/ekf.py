@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from article_kit.errors import InputError
-from article_kit.kalman import checks
+from article_kit.kalman import checks, divergence
 from article_kit.kalman.linear import _correct, _FilterBase, _measurement
 
 
@@ -37,7 +37,9 @@ class ExtendedKalmanFilter(_FilterBase):
         joseph: Joseph-form covariance update (default) or the article's ``P - K H P``.
 
     All user functions receive the batch-shaped mean and must handle (or ignore) batch dimensions
-    consistently; their results are checked for shape and finiteness on every call.
+    consistently; their results are checked for shape and finiteness on every call, and each step's
+    ``x``, ``P`` (and ``S``, ``K``) by :mod:`.divergence`, which raises
+    :class:`~article_kit.kalman.divergence.FilterDiverged` (with the step, in :meth:`run`).
     """
 
     def __init__(self, x: Any, P: Any, f: Callable, F_jacobian: Callable, h: Callable, H_jacobian: Callable,
@@ -69,8 +71,10 @@ class ExtendedKalmanFilter(_FilterBase):
         """Propagate the mean through ``f`` and the covariance through ``F = df/dx`` at the old mean."""
         n = self.n
         F = self._call(self.F_jacobian, "F_jacobian", (n, n), self._x, u)
-        self._x = self._call(self.f, "f", (n,), self._x, u)
-        self._P = F @ self._P @ np.swapaxes(F, -1, -2) + self.Q
+        x = self._call(self.f, "f", (n,), self._x, u)
+        P = F @ self._P @ np.swapaxes(F, -1, -2) + self.Q
+        divergence.check("predict", x, P)
+        self._x, self._P = x, P
         return self._x, self._P
 
     def update(self, z: Any) -> tuple[np.ndarray, np.ndarray]:
@@ -79,6 +83,8 @@ class ExtendedKalmanFilter(_FilterBase):
         z_hat = self._call(self.h, "h", (self.m,), self._x)
         H = self._call(self.H_jacobian, "H_jacobian", (self.m, self.n), self._x)
         y = self._call(self.residual, "residual", (self.m,), z, z_hat)
-        self._x, self._P, self.S, self._S_inv, self.K = _correct(self._x, self._P, y, H, self.R, self.joseph)
+        out = _correct(self._x, self._P, y, H, self.R, self.joseph)
+        divergence.check("update", *out)
+        self._x, self._P, self.S, self._S_inv, self.K = out
         self.y = y
         return self._x, self._P

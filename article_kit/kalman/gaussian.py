@@ -108,8 +108,8 @@ def ellipse(mean: Any, cov: Any, n_sigma: float = 2.0, num: int = 97) -> np.ndar
     """
     mean = checks.vector(mean, "mean", 2, "ellipses are 2-D")
     cov = checks.covariance(cov, "cov", 2, "ellipses are 2-D", definite=False)
-    if not n_sigma > 0:
-        raise InputError("must be positive", field="n_sigma", value=n_sigma)
+    n_sigma = checks.positive(n_sigma, "n_sigma")
+    num = checks.count(num, "num", "must be an integer of at least 2 (the closed contour's first and last point)", 2)
     w, V = np.linalg.eigh(cov)
     L = V * np.sqrt(np.clip(w, 0.0, None))[..., None, :]
     t = np.linspace(0.0, 2.0 * np.pi, num)

@@ -20,7 +20,16 @@ from article_kit.kalman.models import LinearModel, simulate
 
 def wrap_angle(a: Any) -> np.ndarray:
     """Angles mapped into ``[-pi, pi)``."""
-    return (np.asarray(a, dtype=float) + np.pi) % (2.0 * np.pi) - np.pi
+    return (checks.finite(checks.array(a, "a"), "a") + np.pi) % (2.0 * np.pi) - np.pi
+
+
+def _positions(x: Any, landmark: Any) -> tuple[np.ndarray, np.ndarray]:
+    """States ``(..., n)`` with ``n >= 2`` (position first) and a landmark ``(2,)``, checked."""
+    x = checks.vector(x, "x")
+    if x.shape[-1] < 2:
+        raise InputError(f"expected states of shape (..., n) with n >= 2 (the position first), got {x.shape}",
+                         field="x")
+    return x, checks.vector(landmark, "landmark", 2, "a landmark is a point in the plane")
 
 
 def _offset(x: np.ndarray, landmark: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -33,13 +42,14 @@ def _offset(x: np.ndarray, landmark: np.ndarray) -> tuple[np.ndarray, np.ndarray
 
 def range_bearing(x: np.ndarray, landmark: Any) -> np.ndarray:
     """``(range, bearing)`` ``(..., 2)`` from the positions ``x[..., :2]`` to ``landmark``."""
-    dx, dy, r2 = _offset(x, np.asarray(landmark, dtype=float))
+    dx, dy, r2 = _offset(*_positions(x, landmark))
     return np.stack([np.sqrt(r2), np.arctan2(dy, dx)], axis=-1)
 
 
 def range_bearing_jacobian(x: np.ndarray, landmark: Any) -> np.ndarray:
     """The Jacobian ``(..., 2, n)`` of :func:`range_bearing` with respect to the state (zero for velocities)."""
-    dx, dy, r2 = _offset(x, np.asarray(landmark, dtype=float))
+    x, landmark = _positions(x, landmark)
+    dx, dy, r2 = _offset(x, landmark)
     r = np.sqrt(r2)
     J = np.zeros((*x.shape[:-1], 2, x.shape[-1]))
     J[..., 0, 0], J[..., 0, 1] = -dx / r, -dy / r
@@ -55,17 +65,17 @@ def range_bearing_residual(z: np.ndarray, z_hat: np.ndarray) -> np.ndarray:
 
 def sensor_covariance(range_std: float, bearing_std: float) -> np.ndarray:
     """The measurement noise ``R`` of independent range (m) and bearing (rad) errors."""
-    for name, v in (("range_std", range_std), ("bearing_std", bearing_std)):
-        if not (np.isfinite(v) and v > 0):
-            raise InputError("must be a positive finite number", field=name, value=v)
-    return np.diag([range_std**2, bearing_std**2])
+    return np.diag([checks.positive(range_std, "range_std") ** 2, checks.positive(bearing_std, "bearing_std") ** 2])
 
 
 def landmark_tracker(x0: Any, P0: Any, landmark: Any, model: LinearModel, R: Any) -> ExtendedKalmanFilter:
     """An EKF for the planar robot (motion ``model``, 4 states) observing ``landmark`` with noise ``R``."""
     landmark = checks.vector(landmark, "landmark", 2, "a landmark is a point in the plane")
+    if not isinstance(model, LinearModel):
+        raise InputError("expected a LinearModel, e.g. constant_velocity(2)", field="model", value=type(model).__name__)
     if model.n != 4:
         raise InputError(f"expected the 4-state planar model, got n = {model.n}", field="model")
+    checks.vector(x0, "x0", 4, "the planar model's state (p_x, p_y, v_x, v_y)")
     F, FT = model.F, model.F.T
     return ExtendedKalmanFilter(
         x0, P0,
@@ -84,6 +94,9 @@ def simulate_landmark(model: LinearModel, landmark: Any, x0: Any, steps: int, rn
     """
     landmark = checks.vector(landmark, "landmark", 2, "a landmark is a point in the plane")
     R = checks.covariance(R, "R", 2, "range and bearing", definite=True)
+    if not isinstance(model, LinearModel) or model.n != 4:
+        raise InputError("expected the 4-state planar LinearModel, e.g. constant_velocity(2)", field="model",
+                         value=getattr(model, "n", type(model).__name__))
     truth, _ = simulate(model, x0, steps, rng, runs=runs)
     noise = rng.standard_normal(truth.shape[:-1] + (2,)) @ np.linalg.cholesky(R).T
     z = range_bearing(truth, landmark) + noise

@@ -9,6 +9,10 @@ checks and their errors. :class:`KalmanFilter` checks the model once when it is 
 measurements. A large batch (``COLUMNS_FROM`` filters or more) with a shared
 model is stepped in a column layout, one contiguous row of filters per matrix entry
 (:func:`_update_columns`), which :class:`KalmanFilter` keeps between steps.
+
+Every path checks its results before it returns them or stores them in a filter (:mod:`.divergence`:
+a few sums and minima per step): inf, NaN or a covariance that is no longer one raise
+:class:`~.divergence.FilterDiverged`, and a filter that raised keeps its previous state.
 """
 from __future__ import annotations
 
@@ -21,7 +25,7 @@ from typing import Any
 import numpy as np
 
 from article_kit.errors import InputError
-from article_kit.kalman import checks
+from article_kit.kalman import checks, divergence
 from article_kit.kalman.consistency import log_likelihood as _log_likelihood
 from article_kit.kalman.consistency import nis as _nis
 
@@ -44,19 +48,32 @@ def _apply(M: np.ndarray, x: np.ndarray) -> np.ndarray:
 def inv_spd(S: np.ndarray) -> np.ndarray:
     """Inverse of a stack of small symmetric positive definite matrices ``(..., m, m)``.
 
-    Sizes 1 and 2 use the closed form (the adjugate over the determinant), which avoids LAPACK's
-    per-matrix call overhead; larger ones go to ``numpy.linalg.inv``.
+    Sizes 1 and 2 use closed forms, which avoid LAPACK's per-matrix call overhead; larger ones go to
+    ``numpy.linalg.inv``. For ``S = [[a, b], [b, d]]`` the closed form is the one of the factorisation
+    ``S = L D L^T`` (Gaussian elimination, as LAPACK does it): with ``t = b / a`` and the pivot
+    ``s = d - b t``, ``S^-1 = [[1/a + t u, -u], [-u, 1/s]]`` where ``u = t / s``.
+
+    Accuracy condition (a design decision: this form instead of a fallback): it never multiplies two
+    entries of ``S`` (``|b t| <= d`` for a positive definite ``S``), so it neither overflows nor
+    underflows unless an entry of ``S^-1`` itself does, at any scale (entries of ``1e17`` or ``1e-17``
+    alike), and the pivot ``s`` is computed as LAPACK computes it, so the result is as accurate as
+    ``numpy.linalg.inv``'s: a relative error of about ``eps cond(S)``. The textbook adjugate over
+    ``a d - b^2`` is not: the determinant cancels catastrophically, e.g. to exactly 0 (so the inverse
+    to inf) for ``[[1e17, 1e17], [1e17, 1e17 + 16]]``, whose inverse is ``[[1/16 + 1e-17, -1/16], [-1/16, 1/16]]``.
+    A matrix that is not positive definite at working precision (``a <= 0`` or ``s <= 0``) gives a
+    result with a non-positive or non-finite diagonal, which :mod:`.divergence` detects.
     """
     m = S.shape[-1]
     if m == 1:
         return 1.0 / S
     if m == 2:
         a, b, d = S[..., 0, 0], S[..., 0, 1], S[..., 1, 1]
-        det = a * d - b * b
+        t = b / a
         out = np.empty_like(S)
-        out[..., 0, 0] = d / det
-        out[..., 1, 1] = a / det
-        out[..., 0, 1] = out[..., 1, 0] = -b / det
+        s_inv = out[..., 1, 1] = 1.0 / (d - b * t)
+        u = t * s_inv
+        out[..., 0, 0] = 1.0 / a + t * u
+        out[..., 0, 1] = out[..., 1, 0] = -u
         return out
     return np.linalg.inv(S)
 
@@ -149,6 +166,7 @@ class _Pool:
         self._results: dict[tuple[int, ...], list[_Buffer]] = {}
         self._by_id: dict[int, _Buffer] = {}
         self._scratch: dict[str, np.ndarray] = {}
+        self._krons: dict[tuple[Any, ...], np.ndarray] = {}
 
     def take(self, shape: tuple[int, ...]) -> np.ndarray:
         """A float64 buffer of ``shape``, now held (contents undefined): a free one, or a new one."""
@@ -181,6 +199,20 @@ class _Pool:
             b.loan = weakref.ref(loan)
         return loan
 
+    #: Kronecker products kept (the model's few; more mean the model keeps changing, so start afresh).
+    KRONS = 8
+
+    def kron(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+        """``np.kron(A, B)`` (read only), made once for the matrices' shapes and contents, not every step."""
+        key = (A.shape, A.tobytes(), B.shape, B.tobytes())
+        k = self._krons.get(key)
+        if k is None:
+            if len(self._krons) >= self.KRONS:
+                self._krons.clear()
+            k = self._krons[key] = np.kron(A, B)
+            k.flags.writeable = False
+        return k
+
     def scratch(self, name: str, shape: tuple[int, ...]) -> np.ndarray:
         """A float64 work buffer private to one step, kept under ``name`` (contents undefined)."""
         b = self._scratch.get(name)
@@ -193,15 +225,14 @@ def _inv_spd_columns(S: np.ndarray, m: int, out: np.ndarray, pool: _Pool) -> Non
     """:func:`inv_spd` for ``N`` matrices in columns ``(m*m, N)``, written into ``out``."""
     if m == 1:
         np.divide(1.0, S, out=out)
-    elif m == 2:
-        det = pool.scratch("det", S.shape[1:])
-        t = pool.scratch("det_t", S.shape[1:])
-        np.multiply(S[0], S[3], out=det)
-        det -= np.multiply(S[1], S[2], out=t)
-        np.divide(1.0, det, out=det)
-        np.multiply(S[3], det, out=out[0])
-        np.multiply(S[0], det, out=out[3])
-        np.multiply(S[1], det, out=out[1])
+    elif m == 2:  # the closed form of inv_spd, in place: t = b / a, 1 / (d - b t), u = t / s
+        t = np.divide(S[1], S[0], out=pool.scratch("inv_t", S.shape[1:]))
+        np.multiply(S[1], t, out=out[3])
+        np.subtract(S[3], out[3], out=out[3])
+        np.divide(1.0, out[3], out=out[3])
+        np.multiply(t, out[3], out=out[1])  # u
+        np.divide(1.0, S[0], out=out[0])
+        out[0] += np.multiply(t, out[1], out=t)
         np.negative(out[1], out=out[1])
         out[2] = out[1]
     else:
@@ -228,9 +259,9 @@ def _update_columns(xc, Pc, yc, H, R, joseph, pool=None):
     if pool is None:
         pool = _Pool()
     n, m, N = xc.shape[0], H.shape[0], xc.shape[1]
-    right_H = np.kron(np.eye(n), H)  # A (n, n) -> A H^T (n, m), on flattened rows
+    right_H = pool.kron(_eye(n), H)  # A (n, n) -> A H^T (n, m), on flattened rows
     PHt = np.matmul(right_H, Pc, out=pool.scratch("PHt", (n * m, N)))
-    S = np.matmul(np.kron(H, np.eye(m)), PHt, out=pool.take((m * m, N)))
+    S = np.matmul(pool.kron(H, _eye(m)), PHt, out=pool.take((m * m, N)))
     S += R.reshape(-1, 1)
     S_inv = pool.take((m * m, N))
     _inv_spd_columns(S, m, S_inv, pool)
@@ -315,11 +346,11 @@ def _eye(n: int) -> np.ndarray:
 
 
 def _correct_one(x, P, y, H, R, joseph):
-    """:func:`_correct` for one filter (``x`` of shape ``(n,)``): the same products in the same order,
-    written with ``ndarray.dot``, which costs half of what ``@`` does on matrices this small."""
+    """:func:`_correct` for one filter (``x`` of shape ``(n,)``), written with ``ndarray.dot``, which costs
+    half of what ``@`` does on matrices this small; ``S`` reuses ``P H^T`` as ``H (P H^T)``."""
     HT = H.T
     PHt = P.dot(HT)
-    S = H.dot(P).dot(HT)
+    S = H.dot(PHt)
     S += R
     S_inv = 1.0 / S if S.shape == (1, 1) else inv_spd(S)
     K = PHt.dot(S_inv)
@@ -335,9 +366,31 @@ def _correct_one(x, P, y, H, R, joseph):
     return x, P, S, S_inv, K
 
 
-def _check_model(x, P, F=None, Q=None, B=None, u=None, H=None, R=None, z=None):
-    """Check and convert the arguments of a predict or update step (see :mod:`.checks`)."""
+def _state(x: Any, P: Any) -> np.ndarray:
+    """The state mean ``x`` as a row ``(..., n)``; a filterpy-style column ``(n, 1)`` gets a pointed message
+    (it would otherwise read as ``n`` filters of one state, and the error would blame ``P``)."""
     x = checks.vector(x, "x")
+    P_shape = np.shape(P)
+    if x.ndim >= 2 and x.shape[-1] == 1 < x.shape[-2] and P_shape[-2:] == (x.shape[-2],) * 2:
+        raise InputError(f"got the column vector {x.shape} for a state of n = {x.shape[-2]} (P has shape {P_shape}); "
+                         "states are rows: pass x.ravel()", field="x")
+    return x
+
+
+def _joseph(joseph: Any) -> bool:
+    """``joseph`` must be a bool: a string such as ``"no"`` would otherwise count as True."""
+    if joseph is True or joseph is False:
+        return joseph
+    if not isinstance(joseph, np.bool_):
+        raise InputError("must be True or False", field="joseph", value=joseph)
+    return bool(joseph)
+
+
+def check_model(x: Any, P: Any, F: Any = None, Q: Any = None, B: Any = None, u: Any = None, H: Any = None,
+                R: Any = None, z: Any = None) -> dict[str, Any]:
+    """Check and convert the arguments of a predict or update step (see :mod:`.checks`); returns them
+    by name, as float arrays."""
+    x = _state(x, P)
     n = x.shape[-1]
     why = f"n = {n} from x of shape {x.shape}"
     P = checks.covariance(P, "P", n, why, definite=False)
@@ -408,10 +461,12 @@ def _small_covariance(v: list[float], definite: bool) -> bool:
     return p >= 0.0 and s >= 0.0 and (det > 1e-10 * p * s if definite else det >= 0.0)
 
 
-#: Model matrices the cheap checks accepted, by role and shape: the bytes of the last one. A model is
-#: usually the same from step to step, and comparing its bytes costs less than checking its values
-#: again; a matrix with other contents is checked afresh (and, if it passes, remembered instead).
-_ACCEPTED: dict[tuple[str, tuple[int, ...]], bytes] = {}
+#: Model matrices the cheap checks accepted, by role: the bytes of the last one. A model is usually the
+#: same from step to step, and comparing its bytes costs less than checking its values again; a matrix
+#: with other contents is checked afresh (and, if it passes, remembered instead). The role alone is the
+#: key, as the shape is checked first and what is accepted does not depend on it beyond the byte count:
+#: ``B`` and ``H`` need only be finite, and ``F``, ``Q`` and ``R`` are square.
+_ACCEPTED: dict[str, bytes] = {}
 
 
 def _plain_model(a: Any, role: str, shape: tuple[int, ...], covariance: bool | None) -> bool:
@@ -419,30 +474,48 @@ def _plain_model(a: Any, role: str, shape: tuple[int, ...], covariance: bool | N
     any finite matrix, else the ``definite`` of :func:`_small_covariance`."""
     if type(a) is not _NDARRAY or a.dtype is not _F64 or a.shape != shape:
         return False
-    key, data = (role, shape), a.tobytes()
-    if _ACCEPTED.get(key) == data:
+    data = a.tobytes()
+    if _ACCEPTED.get(role) == data:
         return True
     v = _plain((a,), (shape,))
     if v is None or (covariance is not None and not _small_covariance(v[0], covariance)):
         return False
-    _ACCEPTED[key] = data
+    _ACCEPTED[role] = data
     return True
+
+
+#: The bytes of the state ``(x, P)`` the last cheap predict or update returned: a state passed on
+#: unchanged to the next step is not checked again. A design decision: that state passed the divergence
+#: checks (finite, variances non-negative), and a step on valid input gives a covariance that is
+#: symmetric and positive semi-definite to within rounding, some ``1e-16`` of its scale, far inside
+#: the ``1e-9`` tolerances of :mod:`.checks`, so the full checks would accept it too.
+_TRUSTED = [b"", b""]
 
 
 def _plain_state(x: np.ndarray, P: Any, v: Any, k: int) -> bool:
     """:func:`_plain` for a step's changing arguments, written out: the state ``x`` (an array of shape
-    ``(n,)``), its covariance ``P`` (``(n, n)``, by :func:`_small_covariance`) and ``v``, the control or the
-    measurement (``(k,)``; None for none)."""
+    ``(n,)``), its covariance ``P`` (``(n, n)``, by :func:`_small_covariance`, unless it is the state
+    :data:`_TRUSTED` remembers) and ``v``, the control or the measurement (``(k,)``; None for none)."""
     n = x.shape[0]
     if x.dtype is not _F64 or type(P) is not _NDARRAY or P.dtype is not _F64 or P.shape != (n, n):
         return False
-    p = P.ravel().tolist()
-    total = sum(x.tolist()) + sum(p)
+    total = 0.0
     if v is not None:
         if type(v) is not _NDARRAY or v.dtype is not _F64 or v.shape != (k,):
             return False
-        total += sum(v.tolist())
-    return math.isfinite(total) and _small_covariance(p, False)
+        total = v.item() if k == 1 else sum(v.tolist())
+    if _TRUSTED[0] == x.tobytes() and _TRUSTED[1] == P.tobytes():
+        return math.isfinite(total)
+    p = P.ravel().tolist()
+    return math.isfinite(total + sum(x.tolist()) + sum(p)) and _small_covariance(p, False)
+
+
+def _settled(stage: str, x: np.ndarray, P: np.ndarray, S: np.ndarray | None = None, S_inv: np.ndarray | None = None,
+             K: np.ndarray | None = None) -> None:
+    """The divergence checks of one small filter's result (``x, P`` and, after an update, ``S, S^-1, K``),
+    whose state then becomes :data:`_TRUSTED`."""
+    divergence.check_one(stage, x, P, S, S_inv, K)
+    _TRUSTED[0], _TRUSTED[1] = x.tobytes(), P.tobytes()
 
 
 def _plain_predict(x: Any, P: Any, F: Any, Q: Any, B: Any, u: Any) -> bool:
@@ -494,9 +567,12 @@ def predict(x: Any, P: Any, F: Any, Q: Any, B: Any = None, u: Any = None) -> tup
         x = F.dot(x) if B is None else F.dot(x) + B.dot(u)  # F x + B u
         P = F.dot(P).dot(F.T)
         P += Q  # F P F^T + Q
+        _settled("predict", x, P)  # inf, NaN or a negative variance raise FilterDiverged
         return x, P
-    a = _check_model(x, P, F=F, Q=Q, B=B, u=u)
-    return _predict(a["x"], a["P"], a["F"], a["Q"], a.get("B"), a.get("u"))
+    a = check_model(x, P, F=F, Q=Q, B=B, u=u)
+    x, P = _predict(a["x"], a["P"], a["F"], a["Q"], a.get("B"), a.get("u"))
+    divergence.check("predict", x, P)
+    return x, P
 
 
 def update(x: Any, P: Any, z: Any, H: Any, R: Any, *, joseph: bool = True) -> tuple[np.ndarray, np.ndarray]:
@@ -510,12 +586,16 @@ def update(x: Any, P: Any, z: Any, H: Any, R: Any, *, joseph: bool = True) -> tu
     Returns:
         The posterior ``(x, P)``.
     """
+    joseph = _joseph(joseph)  # a bool: a string such as "no" is an error, not True
     if _plain_update(x, P, z, H, R):  # one small filter of float arrays: checked cheaply
-        return _correct_one(x, P, z - H.dot(x), H, R, joseph)[:2]
-    a = _check_model(x, P, H=H, R=R, z=z)
+        out = _correct_one(x, P, z - H.dot(x), H, R, joseph)
+        _settled("update", *out)  # inf, NaN or a lost definiteness raise FilterDiverged
+        return out[:2]
+    a = check_model(x, P, H=H, R=R, z=z)
     x, P = a["x"], a["P"]
-    y = a["z"] - _apply(a["H"], x)
-    return _correct(x, P, y, a["H"], a["R"], joseph)[:2]
+    out = _correct(x, P, a["z"] - _apply(a["H"], x), a["H"], a["R"], joseph)
+    divergence.check("update", *out)
+    return out[:2]
 
 
 @dataclass(frozen=True)
@@ -593,8 +673,8 @@ class _FilterBase:
     _S_inv: np.ndarray | None
 
     def _init_state(self, x: Any, P: Any, joseph: bool) -> None:
-        self.joseph = bool(joseph)
-        self._x = checks.vector(x, "x")
+        self.joseph = _joseph(joseph)
+        self._x = _state(x, P)
         self.P = P
         self.y = self.S = self._S_inv = None
 
@@ -648,7 +728,9 @@ class _FilterBase:
         """Filter a whole sequence: for each step ``k``, ``predict(us[k])`` then ``update(zs[k])``.
 
         ``zs`` has shape ``(T, ..., m)`` and ``us`` (if the model has a control) ``(T, ..., k)``.
-        The filter is left at the last posterior.
+        The filter is left at the last posterior; a step that diverges raises
+        :class:`~.divergence.FilterDiverged` with its index ``k``, and the filter keeps its state from
+        before the predict or update that failed.
         """
         zs = checks.array(zs, "zs")
         if zs.ndim < 2 or zs.shape[0] == 0:
@@ -671,15 +753,18 @@ class _FilterBase:
                                  field=name)
             out[name][k] = value
 
-        for k in range(T):
-            self.predict(None if us is None else us[k])
-            record(k, "x_prior", self._x)
-            record(k, "P_prior", self._P)
-            self.update(zs[k])
-            record(k, "x_post", self._x)
-            record(k, "P_post", self._P)
-            record(k, "innovation", self.y)
-            record(k, "S", self.S)
+        try:
+            for k in range(T):
+                self.predict(None if us is None else us[k])
+                record(k, "x_prior", self._x)
+                record(k, "P_prior", self._P)
+                self.update(zs[k])
+                record(k, "x_post", self._x)
+                record(k, "P_post", self._P)
+                record(k, "innovation", self.y)
+                record(k, "S", self.S)
+        except divergence.FilterDiverged as exc:
+            raise exc.at_step(k) from None
         S_inv = inv_spd(out["S"])
         return History(**out, log_likelihood=_log_likelihood(out["innovation"], out["S"], S_inv),
                        nis=_nis(out["innovation"], out["S"], S_inv))
@@ -719,8 +804,9 @@ class KalmanFilter(_FilterBase):
     def set_model(self, *, F: Any, H: Any, Q: Any, R: Any, B: Any = None) -> None:
         """Replace the model matrices (all checked together)."""
         self._leave_columns()
-        u = None if B is None else np.zeros(np.shape(B)[-1:])
-        a = _check_model(self._x, self._P, F=F, Q=Q, B=B, u=u, H=H, R=R, z=np.zeros(np.shape(H)[-2:-1]))
+        H, B = checks.array(H, "H"), None if B is None else checks.array(B, "B")
+        u = None if B is None else np.zeros(B.shape[-1:])
+        a = check_model(self._x, self._P, F=F, Q=Q, B=B, u=u, H=H, R=R, z=np.zeros(np.shape(H)[-2:-1]))
         self.F, self.Q, self.H, self.R, self.B = a["F"], a["Q"], a["H"], a["R"], a.get("B")
         self._FT, self._HT = _t(self.F), _t(self.H)
         self._u_shape = None if self.B is None else self.B.shape[-1:]
@@ -784,8 +870,9 @@ class KalmanFilter(_FilterBase):
             x = self.F.dot(d["_rows_x"])
             if u is not None:
                 x += self.B.dot(u)
-            P = d["_rows_P"] = self.F.dot(d["_rows_P"]).dot(self._FT) + self.Q
-            d["_rows_x"] = x
+            P = self.F.dot(d["_rows_P"]).dot(self._FT) + self.Q
+            divergence.check_one("predict", x, P)
+            d["_rows_x"], d["_rows_P"] = x, P
             return x, P
         elif self._columns(*(() if u is None else (u.shape[:-1],))):
             n, N, pool = self.n, math.prod(self._batch), self._pool
@@ -795,12 +882,13 @@ class KalmanFilter(_FilterBase):
                 xc += _to_columns(_apply(self.B, u), self._batch, (n,))
             Pc = np.matmul(self._kron_F.T, cls._P.columns(self, (n, n)), out=pool.take((n * n, N)))
             Pc += self._Q_column
+            divergence.check_columns("predict", self._batch, xc, Pc)
             cls._x.set_columns(self, xc, (n,))
             cls._P.set_columns(self, Pc, (n, n))
             return self._x, self._P
-        else:
-            x, self._P = _predict(self._x, self._P, self.F, self.Q, self.B, u, self._kron_F)
-        self._x = x
+        x, P = _predict(self._x, self._P, self.F, self.Q, self.B, u, self._kron_F)
+        divergence.check("predict", x, P)
+        self._x, self._P = x, P
         return self._x, self._P
 
     def update(self, z: Any) -> tuple[np.ndarray, np.ndarray]:
@@ -816,14 +904,16 @@ class KalmanFilter(_FilterBase):
             yc.T[...] = np.broadcast_to(z, self._batch + (m,)).reshape(N, m)
             yc -= np.matmul(self.H, xc, out=pool.scratch("Hx", (m, N)))
             out = _update_columns(xc, cls._P.columns(self, (n, n)), yc, self.H, self.R, self.joseph, pool)
+            divergence.check_columns("update", self._batch, *out)
             shapes = ((n,), (n, n), (m, m), (m, m), (n, m))
             for name, value, shape in zip(("_x", "_P", "S", "_S_inv", "K"), out, shapes):
                 getattr(cls, name).set_columns(self, value, shape)
             cls.y.set_columns(self, yc, (m,))
         else:
             y = z - _apply(self.H, self._x)
-            self._x, self._P, self.S, self._S_inv, self.K = _correct(self._x, self._P, y, self.H, self.R,
-                                                                     self.joseph, self._HT, self._eye, self._kron_H)
+            out = _correct(self._x, self._P, y, self.H, self.R, self.joseph, self._HT, self._eye, self._kron_H)
+            divergence.check("update", *out)
+            self._x, self._P, self.S, self._S_inv, self.K = out
             self.y = y
         return self._x, self._P
 
@@ -844,5 +934,6 @@ class KalmanFilter(_FilterBase):
             P = P - K.dot(PHt.T)
         P = P + P.T
         P *= 0.5
+        divergence.check_one("update", x, P, S, S_inv, K)
         d["_rows_x"], d["_rows_P"], d["_rowsy"], d["_rowsS"], d["_rows_S_inv"], d["_rowsK"] = x, P, y, S, S_inv, K
         return x, P

@@ -22,7 +22,10 @@ from article_kit.kalman import checks
 class LinearModel:
     """A linear-Gaussian system ``x_k = F x_{k-1} + B u_k + w``, ``z_k = H x_k + v``.
 
-    ``w ~ N(0, Q)`` and ``v ~ N(0, R)``; ``B`` is None for a system without a control input.
+    ``w ~ N(0, Q)`` and ``v ~ N(0, R)``; ``B`` is None for a system without a control input. The
+    matrices are checked (and stored as float arrays) on construction, by the rules of
+    :class:`~article_kit.kalman.KalmanFilter`: ``F`` square ``(n, n)``, ``Q`` ``(n, n)`` positive
+    semi-definite, ``H`` ``(m, n)``, ``R`` ``(m, m)`` positive definite, ``B`` ``(n, k)``.
     """
 
     F: np.ndarray
@@ -30,6 +33,20 @@ class LinearModel:
     H: np.ndarray
     R: np.ndarray
     B: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        from article_kit.kalman.linear import check_model
+
+        F = checks.array(self.F, "F")
+        if F.ndim < 2 or F.shape[-1] != F.shape[-2]:
+            raise InputError(f"expected a square matrix of shape (..., n, n), got {F.shape}", field="F")
+        n = F.shape[-1]
+        H, B = checks.array(self.H, "H"), None if self.B is None else checks.array(self.B, "B")
+        u = None if B is None else np.zeros(B.shape[-1:])
+        checked = check_model(np.zeros(n), np.eye(n), F=F, Q=self.Q, B=B, u=u, H=H, R=self.R,
+                              z=np.zeros(H.shape[-2:-1]))
+        for name in ("F", "Q", "H", "R", "B"):
+            object.__setattr__(self, name, checked.get(name))
 
     @property
     def n(self) -> int:
@@ -42,12 +59,6 @@ class LinearModel:
         return self.H.shape[-2]
 
 
-def _positive(value: float, name: str) -> float:
-    if not (np.isfinite(value) and value > 0):
-        raise InputError("must be a positive finite number", field=name, value=value)
-    return float(value)
-
-
 def robot(dt: float = 1.0, accel_std: float = 0.2, gps_std: float = 10.0) -> LinearModel:
     """The article's robot on a line: eqs. 2 and 6 with GPS position readings.
 
@@ -56,8 +67,8 @@ def robot(dt: float = 1.0, accel_std: float = 0.2, gps_std: float = 10.0) -> Lin
         accel_std: standard deviation (m/s^2) of the unknown acceleration in each step.
         gps_std: standard deviation (m) of a GPS position reading.
     """
-    dt = _positive(dt, "dt")
-    accel_std, gps_std = _positive(accel_std, "accel_std"), _positive(gps_std, "gps_std")
+    dt = checks.positive(dt, "dt")
+    accel_std, gps_std = checks.positive(accel_std, "accel_std"), checks.positive(gps_std, "gps_std")
     B = np.array([[0.5 * dt * dt], [dt]])
     return LinearModel(F=np.array([[1.0, dt], [0.0, 1.0]]), Q=(B @ B.T) * accel_std**2,
                        H=np.array([[1.0, 0.0]]), R=np.array([[gps_std**2]]), B=B)
@@ -65,10 +76,8 @@ def robot(dt: float = 1.0, accel_std: float = 0.2, gps_std: float = 10.0) -> Lin
 
 def constant_velocity(dims: int = 2, dt: float = 1.0, accel_std: float = 0.2, pos_std: float = 10.0) -> LinearModel:
     """The robot in ``dims`` dimensions without a control: state ``(p_1..p_d, v_1..v_d)``, positions measured."""
-    if int(dims) != dims or dims < 1:
-        raise InputError("must be a positive integer", field="dims", value=dims)
+    eye = np.eye(checks.count(dims, "dims"))
     one = robot(dt, accel_std, pos_std)
-    eye = np.eye(int(dims))
     return LinearModel(F=np.kron(one.F, eye), Q=np.kron(one.Q, eye), H=np.kron(one.H, eye), R=np.kron(one.R, eye))
 
 
@@ -93,15 +102,19 @@ def simulate(model: LinearModel, x0: Any, steps: int, rng: np.random.Generator, 
     Returns:
         ``(truth, zs)`` of shapes ``(T, [runs,] n)`` and ``(T, [runs,] m)``.
     """
+    if not isinstance(model, LinearModel):
+        raise InputError("expected a LinearModel (e.g. robot() or constant_velocity())", field="model",
+                         value=type(model).__name__)
+    if not isinstance(rng, np.random.Generator):
+        raise InputError("expected a numpy.random.Generator, e.g. numpy.random.default_rng(seed)", field="rng",
+                         value=type(rng).__name__)
     x0 = checks.vector(x0, "x0", model.n, f"n = {model.n} for this model")
-    if int(steps) != steps or steps < 1:
-        raise InputError("must be a positive integer", field="steps", value=steps)
+    steps = checks.count(steps, "steps")
     if (us is None) != (model.B is None):
         raise InputError("controls are needed exactly when the model has a control matrix B", field="us")
-    steps = int(steps)
     if us is not None:
         us = checks.trailing(us, "us", (steps, model.B.shape[-1]), f"{steps} steps")
-    batch = () if runs is None else (int(runs),)
+    batch = () if runs is None else (checks.count(runs, "runs"),)
     Lq, Lr = _factor(model.Q), _factor(model.R)
     w = rng.standard_normal((steps, *batch, model.n)) @ Lq.T
     v = rng.standard_normal((steps, *batch, model.m)) @ Lr.T

@@ -9,12 +9,14 @@
 """
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from article_kit.errors import InputError
+from article_kit.kalman import checks
 from article_kit.kalman.consistency import nees
 from article_kit.kalman.landmark import landmark_tracker, sensor_covariance, simulate_landmark
 from article_kit.kalman.linear import History, KalmanFilter
@@ -57,9 +59,12 @@ class RobotRun:
 
 
 def _steps(steps: int) -> int:
-    if int(steps) != steps or steps < 2:
-        raise InputError("must be an integer of at least 2", field="steps", value=steps)
-    return int(steps)
+    return checks.count(steps, "steps", "must be an integer of at least 2", 2)
+
+
+def _seed(seed: int) -> np.random.Generator:
+    """The generator of a run; a seed is a non-negative integer (a design decision: no strings, no floats)."""
+    return np.random.default_rng(checks.count(seed, "seed", "must be a non-negative integer", 0))
 
 
 #: The unknown acceleration of the worked run (m/s^2): a gentle push, a quarter of the 0.2 m/s^2 that
@@ -70,9 +75,7 @@ GPS_STD = 10.0
 
 
 def _scale(value: float, name: str) -> float:
-    if not (np.isfinite(value) and value > 0):
-        raise InputError("must be a positive finite number", field=name, value=value)
-    return float(value)
+    return checks.positive(value, name)
 
 
 def robot_run(steps: int = 120, seed: int = 2015, dt: float = 1.0, accel_std: float = ACCEL_STD,
@@ -86,7 +89,7 @@ def robot_run(steps: int = 120, seed: int = 2015, dt: float = 1.0, accel_std: fl
     q_scale, r_scale = _scale(q_scale, "q_scale"), _scale(r_scale, "r_scale")
     model = robot(dt, accel_std, gps_std)
     us = command(steps, dt)
-    truth, zs = simulate(model, X0_TRUE, steps, np.random.default_rng(seed), us=us)
+    truth, zs = simulate(model, X0_TRUE, steps, _seed(seed), us=us)
     kf = KalmanFilter(X0_GUESS, P0, model.F, model.H, model.Q * q_scale, model.R * r_scale, B=model.B)
     return RobotRun(model=model, t=np.arange(1, steps + 1) * dt, us=us, truth=truth, zs=zs,
                     history=kf.run(zs, us))
@@ -128,11 +131,13 @@ class SeedStudy:
 
 def robot_seeds(seeds: Any = range(60), settle: int = 20, **run: Any) -> SeedStudy:
     """:func:`robot_run` for every seed in ``seeds`` (keyword arguments go to it); see :class:`SeedStudy`."""
-    seeds = np.asarray(list(seeds), dtype=int)
+    if not isinstance(seeds, Iterable) or isinstance(seeds, (str, bytes)):
+        raise InputError("expected an iterable of integer seeds, e.g. range(60)", field="seeds", value=seeds)
+    seeds = np.array([checks.count(s, "seeds", "every seed must be a non-negative integer", 0) for s in seeds],
+                     dtype=int)
     if seeds.size < 2:
         raise InputError("a spread needs at least two seeds", field="seeds", value=seeds.tolist())
-    if int(settle) != settle or settle < 0:
-        raise InputError("must be a whole number of steps >= 0", field="settle", value=settle)
+    settle = checks.count(settle, "settle", "must be a whole number of steps >= 0", 0)
     gps, rms, inside, claimed = [], [], [], None
     for seed in seeds:
         r = robot_run(seed=int(seed), **run)
@@ -161,19 +166,19 @@ def robot_monte_carlo(runs: int = 100, steps: int = 120, seed: int = 7, q_scale:
 
     Each run's initial truth is drawn from the filter's prior ``N(X0_GUESS, P0)``, as the NEES test assumes.
     """
-    steps = _steps(steps)
+    steps, runs = _steps(steps), checks.count(runs, "runs")
     q_scale, r_scale = _scale(q_scale, "q_scale"), _scale(r_scale, "r_scale")
     model = robot(1.0, accel_std, gps_std)
-    rng = np.random.default_rng(seed)
+    rng = _seed(seed)
     us = command(steps)
-    x0 = X0_GUESS + rng.standard_normal((int(runs), 2)) * np.sqrt(np.diag(P0))
-    truth = np.empty((steps, int(runs), 2))
-    zs = np.empty((steps, int(runs), 1))
-    for i in range(int(runs)):
+    x0 = X0_GUESS + rng.standard_normal((runs, 2)) * np.sqrt(np.diag(P0))
+    truth = np.empty((steps, runs, 2))
+    zs = np.empty((steps, runs, 1))
+    for i in range(runs):
         truth[:, i], zs[:, i] = simulate(model, x0[i], steps, rng, us=us)
-    kf = KalmanFilter(np.broadcast_to(X0_GUESS, (int(runs), 2)), np.broadcast_to(P0, (int(runs), 2, 2)),
+    kf = KalmanFilter(np.broadcast_to(X0_GUESS, (runs, 2)), np.broadcast_to(P0, (runs, 2, 2)),
                       model.F, model.H, model.Q * q_scale, model.R * r_scale, B=model.B)
-    hist = kf.run(zs, np.broadcast_to(us[:, None, :], (steps, int(runs), 1)))
+    hist = kf.run(zs, np.broadcast_to(us[:, None, :], (steps, runs, 1)))
     return MonteCarlo(nees=nees(truth - hist.x_post, hist.P_post), nis=hist.nis)
 
 
@@ -192,7 +197,7 @@ def landmark_run(steps: int = 100, seed: int = 3, landmark: tuple[float, float] 
     steps = _steps(steps)
     model = constant_velocity(2, accel_std=0.1)
     R = sensor_covariance(2.0, np.deg2rad(2.0))
-    rng = np.random.default_rng(seed)
+    rng = _seed(seed)
     x0 = np.array([-60.0, 40.0, 1.2, 0.0])
     P_start = np.diag([25.0, 25.0, 1.0, 1.0])
     truth, zs = simulate_landmark(model, landmark, x0, steps, rng, R)
@@ -207,14 +212,14 @@ def landmark_monte_carlo(runs: int = 50, steps: int = 80, seed: int = 3, through
     The robot passes 40 m from the landmark, or, with ``through``, drives straight over it, where the
     bearing changes by half a turn within metres and the linearisation no longer holds.
     """
-    steps = _steps(steps)
+    steps, runs = _steps(steps), checks.count(runs, "runs")
     model = constant_velocity(2, accel_std=0.1)
     R = sensor_covariance(2.0, np.deg2rad(2.0))
-    rng = np.random.default_rng(seed)
+    rng = _seed(seed)
     x0 = np.array([-40.0, -30.0, 1.0, 0.8]) if through else np.array([-60.0, 40.0, 1.0, 0.0])
     P_start = np.diag([4.0, 4.0, 0.25, 0.25]) if through else np.diag([25.0, 25.0, 1.0, 1.0])
-    truth, zs = simulate_landmark(model, (0.0, 0.0), x0, steps, rng, R, runs=int(runs))
-    start = x0 + rng.standard_normal((int(runs), 4)) @ np.linalg.cholesky(P_start).T
-    ekf = landmark_tracker(start, np.broadcast_to(P_start, (int(runs), 4, 4)), (0.0, 0.0), model, R)
+    truth, zs = simulate_landmark(model, (0.0, 0.0), x0, steps, rng, R, runs=runs)
+    start = x0 + rng.standard_normal((runs, 4)) @ np.linalg.cholesky(P_start).T
+    ekf = landmark_tracker(start, np.broadcast_to(P_start, (runs, 4, 4)), (0.0, 0.0), model, R)
     hist = ekf.run(zs)
     return nees(truth - hist.x_post, hist.P_post)
