@@ -87,6 +87,11 @@ def _factor(C: np.ndarray) -> np.ndarray:
     return V * np.sqrt(np.clip(w, 0.0, None))
 
 
+#: The most noise draws :func:`simulate` makes in one call (8 bytes each: 800 MB), so a huge ``steps``
+#: or ``runs`` is an InputError instead of a MemoryError deep in numpy.
+MAX_DRAWS = 10**8
+
+
 def simulate(model: LinearModel, x0: Any, steps: int, rng: np.random.Generator, us: Any = None,
              runs: int | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Draw a true trajectory and its measurements from ``model``.
@@ -110,11 +115,16 @@ def simulate(model: LinearModel, x0: Any, steps: int, rng: np.random.Generator, 
                          value=type(rng).__name__)
     x0 = checks.vector(x0, "x0", model.n, f"n = {model.n} for this model")
     steps = checks.count(steps, "steps")
+    batch = () if runs is None else (checks.count(runs, "runs"),)
+    drawn = steps * (batch[0] if batch else 1) * (model.n + model.m)
+    if drawn > MAX_DRAWS:
+        raise InputError(f"steps x runs x (n + m) = {drawn:,} noise draws, more than the {MAX_DRAWS:,} "
+                         "one simulation holds in memory", field="steps" if not batch else "runs",
+                         value=runs if batch else steps)
     if (us is None) != (model.B is None):
         raise InputError("controls are needed exactly when the model has a control matrix B", field="us")
     if us is not None:
         us = checks.trailing(us, "us", (steps, model.B.shape[-1]), f"{steps} steps")
-    batch = () if runs is None else (checks.count(runs, "runs"),)
     Lq, Lr = _factor(model.Q), _factor(model.R)
     w = rng.standard_normal((steps, *batch, model.n)) @ Lq.T
     v = rng.standard_normal((steps, *batch, model.m)) @ Lr.T

@@ -301,3 +301,17 @@ def test_an_update_with_extreme_S_agrees_with_filterpy(name):
     assert np.allclose(f.K, peer.K, rtol=0, atol=tol * np.abs(peer.K).max())
     assert np.allclose(f.x, peer.x[:, 0], rtol=0, atol=tol * np.abs(peer.x).max())
     assert np.allclose(f.P, peer.P, rtol=0, atol=tol * np.abs(peer.P).max())
+
+
+def test_simulate_refuses_more_draws_than_memory_holds():
+    import numpy as np
+
+    from article_kit.kalman.models import MAX_DRAWS, robot, simulate
+
+    model = robot()
+    with pytest.raises(InputError, match=r"field 'steps': steps x runs x \(n \+ m\) = 3,000,000,000,000 noise "
+                                         r"draws, more than the 100,000,000 .*\(got 1000000000000\)"):
+        simulate(model, np.zeros(model.n), 10**12, np.random.default_rng(0))  # was a MemoryError
+    with pytest.raises(InputError, match=r"field 'runs': .*\(got 1e\+300\)|field 'runs': .*\(got 1e300\)"):
+        simulate(model, np.zeros(model.n), 10, np.random.default_rng(0), runs=1e300)
+    assert MAX_DRAWS == 10**8
