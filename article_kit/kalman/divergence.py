@@ -157,10 +157,19 @@ def check(stage: str, x: np.ndarray, P: np.ndarray, S: np.ndarray | None = None,
 
 
 def check_columns(stage: str, batch: tuple[int, ...], x: np.ndarray, P: np.ndarray, S: np.ndarray | None = None,
-                  S_inv: np.ndarray | None = None, K: np.ndarray | None = None) -> None:
-    """:func:`check` for the column layout (entry by entry, the ``N`` filters of ``batch`` last)."""
+                  S_inv: np.ndarray | None = None, K: np.ndarray | None = None, whole_P: bool = True) -> None:
+    """:func:`check` for the column layout (entry by entry, the ``N`` filters of ``batch`` last).
+
+    With ``whole_P=False`` (after a predict: a design decision, for speed on large batches) only the
+    diagonal of ``P`` is summed, ``n`` of its ``n^2`` rows. For a covariance ``|P_ij| <= sqrt(P_ii P_jj)``,
+    so its off-diagonal entries are finite whenever the diagonal is; only rounding within about one
+    percent of the float limit (1.8e308) can overflow one alone, and the update that follows, which
+    sums the whole of ``P``, then reports it (as the update's).
+    """
     n = x.shape[0]
-    ok = math.isfinite(x.sum() + P.sum()) and P[::n + 1].min(initial=0.0) >= 0.0
+    diagonal = P[::n + 1]
+    ok = (math.isfinite(x.sum() + (P.sum() if whole_P else diagonal.sum()))
+          and diagonal.min(initial=0.0) >= 0.0)
     if S is not None:
         m1 = math.isqrt(S.shape[0]) + 1
         ok = ok and S[::m1].min(initial=1.0) > 0.0 and S_inv[::m1].min(initial=1.0) > 0.0

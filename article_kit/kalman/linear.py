@@ -882,7 +882,7 @@ class KalmanFilter(_FilterBase):
                 xc += _to_columns(_apply(self.B, u), self._batch, (n,))
             Pc = np.matmul(self._kron_F.T, cls._P.columns(self, (n, n)), out=pool.take((n * n, N)))
             Pc += self._Q_column
-            divergence.check_columns("predict", self._batch, xc, Pc)
+            divergence.check_columns("predict", self._batch, xc, Pc, whole_P=False)
             cls._x.set_columns(self, xc, (n,))
             cls._P.set_columns(self, Pc, (n, n))
             return self._x, self._P
