@@ -154,7 +154,10 @@ class FloatAxis:
         self.pos = self._t if moved == requested else float(math.floor(self.pos) + moved)
 
     def shift(self, n: int) -> None:
+        """Move by ``n`` whole pixels; a pending request moves with it (a slope lift between
+        :meth:`request` and :meth:`commit` must not be undone by the commit)."""
         self.pos += n
+        self._t += n
 
     def stop(self) -> None:
         self.pos = float(math.floor(self.pos))
@@ -183,7 +186,9 @@ class FixedAxis:
         self.pos = self._t if moved == requested else ((self.pos >> self.bits) + moved) << self.bits
 
     def shift(self, n: int) -> None:
+        """Move by ``n`` whole pixels, the pending request with it (see :meth:`FloatAxis.shift`)."""
         self.pos += n << self.bits
+        self._t += n << self.bits
 
     def stop(self) -> None:
         self.pos = (self.pos >> self.bits) << self.bits

@@ -11,6 +11,14 @@ File format (``data/levels/*.txt``): an optional header, then the grid.
   per moving platform ``N`` (waypoints in tiles relative to the platform's start, which is implied).
 - The grid: one character per tile, every row the same length; legend in :data:`LEGEND`.
 
+What a valid level is (every violation is an :class:`~article_kit.errors.InputError` naming the file,
+line and column): UTF-8 text; each header key at most once; exactly one spawn ``@``; something to
+stand on somewhere below the spawn in its column (a solid, slope, one-way, ladder or stairs tile, or a
+moving platform; a level "with no floor" would drop the character onto the map's edge); moving
+platforms that stay inside the map along their whole path. Whether the character's hitbox fits at the
+spawn depends on the movement type and its parameters, so :class:`~article_kit.platformer.simulate.Run`
+checks it, naming the spawn's line and column (:attr:`Level.spawn_at`).
+
 Slope tiles (article, "Slopes"): each stores the floor height at its left and right edge, in pixels
 below the tile's top. The article lists the 4:1 family {0,3} {4,7} {8,11} {12,15} and the 2:1 pair
 {0,7} {8,15} for 16-px tiles, plus their mirror images. Its numbers are the floor rows of the first
@@ -104,6 +112,7 @@ class Level:
         tile_size: TS in px. spawn_tile: (column, row) of ``@``.
         platforms: the moving platforms. name: from the header or the file name. source: file or ``<string>``.
         kinds: ``int8`` array [rows, cols] of EMPTY/SOLID/ONEWAY/LADDER/SLOPE/STAIR.
+        spawn_at: (line, column) of ``@`` in the source, 1-based, for error messages.
     """
 
     rows: tuple[str, ...]
@@ -113,6 +122,7 @@ class Level:
     name: str = ""
     source: str = "<string>"
     kinds: np.ndarray = field(default=None, repr=False, compare=False)  # type: ignore[assignment]
+    spawn_at: tuple[int, int] = field(default=(0, 0), repr=False, compare=False)
 
     def __post_init__(self) -> None:
         k = np.array([[_KIND[ch] for ch in row] for row in self.rows], dtype=np.int8)
@@ -204,6 +214,8 @@ def _parse_platform(key: str, value: str, src: str, line: int) -> tuple[str, lis
 def parse_level(text: str, source: str | Path = "<string>") -> Level:
     """Parse a level from its text; every mistake is an :class:`InputError` naming file, line, column."""
     src = source if isinstance(source, str) else source
+    if not isinstance(text, str):
+        raise InputError("level text is a str", file=str(src), field="level", value=type(text).__name__)
     header: dict[str, tuple[str, int]] = {}
     plat_specs: dict[str, tuple[list[tuple[int, int]], float, str, int]] = {}
     grid: list[tuple[int, str]] = []
@@ -218,8 +230,14 @@ def parse_level(text: str, source: str | Path = "<string>") -> Level:
                 key, value = (s.strip() for s in line.split(":", 1))
                 if key.startswith("platform"):
                     ident, path, speed, mode = _parse_platform(key, value, src, lineno)
+                    if ident in plat_specs:
+                        raise _fail(f"platform {ident} is declared twice (first on line {plat_specs[ident][3]})",
+                                    src, lineno, 1, key, "platform")
                     plat_specs[ident] = (path, speed, mode, lineno)
                 elif key in ("tile_size", "name"):
+                    if key in header:
+                        raise _fail(f"header key {key!r} is given twice (first on line {header[key][1]})", src,
+                                    lineno, 1, value, key)
                     header[key] = (value, lineno)
                 else:
                     raise _fail("unknown header key (tile_size, name, platform N)", src, lineno, 1, key, "header")
@@ -240,7 +258,7 @@ def parse_level(text: str, source: str | Path = "<string>") -> Level:
             raise _fail("tile_size must be a multiple of 4 between 4 and 256", src, lineno, None, ts, "tile_size")
     width = len(grid[0][1])
     spawn: tuple[int, int] | None = None
-    spawn_line = 0
+    spawn_line = spawn_col = 0
     cells: dict[str, list[tuple[int, int]]] = {}
     rows: list[str] = []
     for r, (lineno, line) in enumerate(grid):
@@ -263,7 +281,7 @@ def parse_level(text: str, source: str | Path = "<string>") -> Level:
                 if spawn is not None:
                     raise _fail(f"second spawn '@' (the first is on line {spawn_line})", src, lineno, c + 1,
                                 ch, "tile")
-                spawn, spawn_line = (c, r), lineno
+                spawn, spawn_line, spawn_col = (c, r), lineno, c + 1
                 out.append(".")
                 continue
             out.append(ch)
@@ -281,9 +299,26 @@ def parse_level(text: str, source: str | Path = "<string>") -> Level:
             raise _fail(f"platform {ident} must be drawn as a filled rectangle", src, grid[r0][0], c0 + 1, ident,
                         "platform")
         pts = tuple(((c0 + dx) * ts, (r0 + dy) * ts) for dx, dy in path)
+        for k, (dx, dy) in enumerate(path[1:], start=1):
+            if not (0 <= c0 + dx and c1 + dx < width and 0 <= r0 + dy and r1 + dy < len(rows)):
+                raise _fail(f"platform {ident}'s waypoint {k} takes it outside the {width} x {len(rows)} tile map",
+                            src, lineno, None, f"{dx},{dy}", "path")
         platforms.append(MovingPlatform(ident, (c1 - c0 + 1) * ts, (r1 - r0 + 1) * ts, pts, speed, mode))
+    if not _has_floor(rows, spawn, platforms, ts):
+        raise _fail(f"nothing to stand on below the spawn in column {spawn[0] + 1}: the level has no floor there",
+                    src, spawn_line, spawn_col, "@", "spawn")
     name = header.get("name", (Path(str(src)).stem if src != "<string>" else "level", 0))[0]
-    return Level(tuple(rows), ts, spawn, tuple(platforms), name, str(src))
+    return Level(tuple(rows), ts, spawn, tuple(platforms), name, str(src), spawn_at=(spawn_line, spawn_col))
+
+
+def _has_floor(rows: list[str], spawn: tuple[int, int], platforms: list[MovingPlatform], ts: int) -> bool:
+    """Whether the spawn's column holds a tile to stand on below the spawn, or a moving platform
+    passes under it."""
+    c, r = spawn
+    if any(_KIND[row[c]] != EMPTY for row in rows[r + 1:]):
+        return True
+    x = c * ts
+    return any(px < x + ts and x < px + pl.w and py >= (r + 1) * ts for pl in platforms for px, py in pl.path)
 
 
 def load_level(path: str | Path) -> Level:
@@ -291,7 +326,15 @@ def load_level(path: str | Path) -> Level:
     path = Path(path)
     if not path.is_file():
         raise InputError("no such level file", file=path)
-    return parse_level(path.read_text(encoding="utf-8"), source=path)
+    data = path.read_bytes()
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        line = data.count(b"\n", 0, e.start) + 1
+        column = e.start - (data.rfind(b"\n", 0, e.start) + 1) + 1
+        raise InputError("a level file is UTF-8 text", file=path, line=line, column=column,
+                         value=data[e.start:e.end]) from None
+    return parse_level(text, source=path)
 
 
 def as_level(level: Level | str | Path) -> Level:

@@ -7,14 +7,22 @@ a held jump rising about 4 tiles. :func:`default_params` scales every length to 
 """
 from __future__ import annotations
 
+import math
+import numbers
 from collections.abc import Iterable, Sequence
 from dataclasses import asdict, dataclass, fields, replace
+from functools import wraps
 from typing import NamedTuple
+
+import numpy as np
 
 from article_kit.errors import InputError
 
 FPS = 60
 DT = 1.0 / FPS
+#: The most frames one script or input text may expand to (4.6 hours at 60 Hz): a design bound, so a
+#: typo such as ``R*99999999999`` is an error instead of a run that fills the memory.
+MAX_FRAMES = 1_000_000
 
 
 class Input(NamedTuple):
@@ -29,6 +37,8 @@ class Input(NamedTuple):
     @classmethod
     def parse(cls, text: str) -> Input:
         """``"RJ"`` -> right and jump held (letters L R U D J in any order/case; ``"."`` or ``""`` = none)."""
+        if not isinstance(text, str):
+            raise InputError("inputs are letters L R U D J", field="inputs", value=text)
         t = text.upper()
         bad = set(t) - set("LRUDJ. ")
         if bad:
@@ -36,27 +46,49 @@ class Input(NamedTuple):
         return cls("L" in t, "R" in t, "U" in t, "D" in t, "J" in t)
 
 
+def _flag(v: object) -> bool | None:
+    """A button state: a bool (Python or NumPy) or the integers 0 and 1; anything else is None."""
+    if isinstance(v, (bool, np.bool_)):
+        return bool(v)
+    if isinstance(v, numbers.Integral) and v in (0, 1):
+        return bool(v)
+    return None
+
+
 def as_inputs(inputs: Iterable[Input | str | Sequence[bool]]) -> list[Input]:
-    """One :class:`Input` per frame from Inputs, letter strings or 5-tuples of booleans."""
+    """One :class:`Input` per frame from Inputs, letter strings or 5-tuples of booleans (or 0/1).
+
+    Design decision: a button is a bool or 0/1; a 5-tuple holding anything else (``"no"``, 2, None) is
+    an error rather than Python's truthiness."""
+    if isinstance(inputs, (bytes, bytearray)) or not isinstance(inputs, Iterable):
+        raise InputError("inputs are a sequence of frames or one run-length string", field="inputs",
+                         value=type(inputs).__name__)
     out = []
     for i, item in enumerate(inputs):
-        if isinstance(item, Input):
-            out.append(item)
-        elif isinstance(item, str):
+        if isinstance(item, str):
             try:
                 out.append(Input.parse(item))
             except InputError as e:
                 raise InputError(e.reason + f" (frame {i})", field="inputs", value=item) from None
-        elif isinstance(item, Sequence) and len(item) == 5:
-            out.append(Input(*(bool(v) for v in item)))
-        else:
+            continue
+        flags = [_flag(v) for v in item] if isinstance(item, Sequence) and len(item) == 5 else None
+        if flags is None or None in flags:
             raise InputError(f"frame {i}: an input is an Input, a string of L R U D J or 5 booleans",
                              field="inputs", value=item)
+        out.append(item if isinstance(item, Input) and flags == list(item) else Input(*flags))
     return out
 
 
 def script(*parts: tuple[str, int]) -> list[Input]:
     """An input script from (letters, frames) pairs: ``script(("R", 30), ("RJ", 10))``."""
+    for k, part in enumerate(parts):
+        n = part[1] if isinstance(part, tuple) and len(part) == 2 else None
+        if n is None or not isinstance(n, numbers.Integral) or isinstance(n, (bool, np.bool_)) or n < 0:
+            raise InputError(f"part {k}: a script part is (letters, whole number of frames >= 0)",
+                             field="script", value=part)
+    if sum(int(n) for _, n in parts) > MAX_FRAMES:
+        raise InputError(f"more than {MAX_FRAMES:,} frames in one script", field="script",
+                         value=sum(int(n) for _, n in parts))
     return as_inputs([letters for letters, n in parts for _ in range(int(n))])
 
 
@@ -83,12 +115,17 @@ def input_text(inputs: Iterable[Input | str | Sequence[bool]]) -> str:
 
 def parse_input_text(text: str, source: str = "inputs") -> list[Input]:
     """The frames of run-length input text (see :func:`input_text`); errors name the token."""
+    if not isinstance(text, str):
+        raise InputError("run-length input text is a str", file=source, field="inputs", value=type(text).__name__)
     out: list[Input] = []
     for k, token in enumerate(text.split(), start=1):
         letters, star, count = token.partition("*")
-        if star and not (count.isdigit() and int(count) > 0):
+        if star and not (count.isascii() and count.isdigit() and int(count) > 0):
             raise InputError(f"token {k}: a repeat count is a whole number > 0", file=source, field="inputs",
                              value=token)
+        if len(out) + (int(count) if star else 1) > MAX_FRAMES:
+            raise InputError(f"token {k}: more than {MAX_FRAMES:,} frames in one input text", file=source,
+                             field="inputs", value=token)
         try:
             inp = Input.parse(letters)
         except InputError:
@@ -101,6 +138,60 @@ def parse_input_text(text: str, source: str = "inputs") -> list[Input]:
 ACCEL_METHODS = ("average", "add")
 INTEGRATORS = ("float", "fixed", "remainder")
 ASCENT_MODES = ("gravity", "impulse")
+
+
+#: What each :class:`Params` field accepts: ``(type, low, high)`` with both bounds inclusive (None =
+#: unbounded; a float is also finite), or a tuple of choices. Design decisions: a frame count is a
+#: Python/NumPy integer (2.5 frames or ``True`` is an error, not rounded); a number is an int or float
+#: (not a bool, not a string); a flag is a bool; gravity, accelerations and speeds are >= 0 (y grows
+#: downwards and the code assumes gravity pulls down); hitboxes are at least 2 x 2 px; a character
+#: takes at least one frame per tile step (type 1) and per stair step (type 2). Per-type speed limits
+#: depend on the level's tile size and are checked by :class:`~article_kit.platformer.simulate.Run`.
+_FRAMES = (int, 0, None)
+_NUMBER = (float, 0.0, None)
+SPEC: dict[str, tuple] = {
+    "width": (int, 2, None), "height": (int, 2, None), "max_speed": _NUMBER, "accel_method": ACCEL_METHODS,
+    "ground_accel": _NUMBER, "air_accel": _NUMBER, "ground_blend": (float, 0.0, 1.0),
+    "air_blend": (float, 0.0, 1.0), "blend_threshold": _NUMBER, "gravity": _NUMBER, "terminal_speed": _NUMBER,
+    "jump_speed": _NUMBER, "air_control": (bool,), "ascent_frames": _FRAMES, "ascent_mode": ASCENT_MODES,
+    "ascent_impulse": _NUMBER, "max_jumps": _FRAMES, "air_jump_speed": _NUMBER, "coyote_frames": _FRAMES,
+    "buffer_frames": _FRAMES, "integrator": INTEGRATORS, "fixed_bits": (int, 0, 16), "climb_speed": _NUMBER,
+    "stair_frames": (int, 1, None), "ground_frames": _FRAMES, "tile_cols": (int, 1, None),
+    "tile_rows": (int, 1, None), "tile_step_frames": (int, 1, None), "tile_jump": _FRAMES,
+}
+_KINDS = {int: "a whole number", float: "a finite number", bool: "True or False"}
+
+
+def _check_field(name: str, value: object) -> object:
+    """``value`` checked against :data:`SPEC` [name] (ints given for a float field become floats)."""
+    spec = SPEC[name]
+    if isinstance(spec[0], str):
+        if not isinstance(value, str) or value not in spec:
+            raise InputError(f"expected one of {', '.join(spec)}", field=name, value=value)
+        return value
+    kind = spec[0]
+    if kind is bool:
+        if not isinstance(value, (bool, np.bool_)):
+            raise InputError("expected True or False", field=name, value=value)
+        return bool(value)
+    numeric = numbers.Integral if kind is int else numbers.Real
+    ok = isinstance(value, numeric) and not isinstance(value, (bool, np.bool_))
+    number = (int(value) if kind is int else float(value)) if ok else 0  # type: ignore[call-overload]
+    low, high = spec[1], spec[2]
+    if not ok or not math.isfinite(number) or number < low or (high is not None and number > high):
+        bounds = f" >= {low:g}" if high is None else f" between {low:g} and {high:g}"
+        raise InputError(f"expected {_KINDS[kind]}{bounds}", field=name, value=value)
+    return number
+
+
+def _check_names(given: dict[str, object], n_positional: int = 0) -> None:
+    """Unknown field names (or too many positional values) are an error, not a TypeError."""
+    if n_positional > len(SPEC):
+        raise InputError(f"Params takes at most {len(SPEC)} values", field="params", value=n_positional)
+    for k in given:
+        if k not in SPEC:
+            raise InputError(f"unknown parameter; parameters: {', '.join(SPEC)}", field=k, value=given[k])
+
 
 
 @dataclass(frozen=True)
@@ -158,40 +249,45 @@ class Params:
     tile_jump: int = 3
 
     def __post_init__(self) -> None:
-        choices = {"accel_method": ACCEL_METHODS, "integrator": INTEGRATORS, "ascent_mode": ASCENT_MODES}
-        for name, allowed in choices.items():
-            if getattr(self, name) not in allowed:
-                raise InputError(f"must be one of {', '.join(allowed)}", field=name, value=getattr(self, name))
+        """The one validation layer of every field (:data:`SPEC`), for every way a Params is made."""
         for f in fields(self):
-            v = getattr(self, f.name)
-            if isinstance(v, (int, float)) and not isinstance(v, bool) and not v >= 0:
-                raise InputError("must be a number >= 0", field=f.name, value=v)
-        if self.width < 2 or self.height < 2:
-            raise InputError("the hitbox must be at least 2 x 2 px", field="width", value=(self.width, self.height))
-        for name in ("ground_blend", "air_blend"):
-            if getattr(self, name) > 1:
-                raise InputError("a blend factor is between 0 and 1", field=name, value=getattr(self, name))
-        if not 0 <= self.fixed_bits <= 16:
-            raise InputError("fixed_bits is between 0 and 16", field="fixed_bits", value=self.fixed_bits)
+            object.__setattr__(self, f.name, _check_field(f.name, getattr(self, f.name)))
 
     def with_(self, **changes: object) -> Params:
         """A copy with some fields changed (unknown names are an error)."""
-        names = {f.name for f in fields(self)}
-        for k in changes:
-            if k not in names:
-                raise InputError("unknown parameter", field=k, value=changes[k])
+        _check_names(changes)
         return replace(self, **changes)  # type: ignore[arg-type]
 
     def as_dict(self) -> dict[str, object]:
         return asdict(self)
 
 
+def _checked_init(init):  # type: ignore[no-untyped-def]
+    """Wrap the dataclass ``__init__`` so unknown names are an InputError (the values are checked by
+    ``__post_init__``)."""
+    @wraps(init)
+    def checked(self: Params, *args: object, **kwargs: object) -> None:
+        _check_names(kwargs, len(args))
+        init(self, *args, **kwargs)
+    return checked
+
+
+Params.__init__ = _checked_init(Params.__init__)  # type: ignore[method-assign]
+
 _LENGTHS = ("width", "height", "max_speed", "ground_accel", "air_accel", "blend_threshold", "gravity",
             "terminal_speed", "jump_speed", "ascent_impulse", "air_jump_speed", "climb_speed")
 
 
+def _check_tile_size(tile_size: object) -> None:
+    """A tile size is a whole number of px, a multiple of 4 from 4 to 256 (as in a level file)."""
+    if (not isinstance(tile_size, numbers.Integral) or isinstance(tile_size, (bool, np.bool_))
+            or not 4 <= tile_size <= 256 or tile_size % 4):
+        raise InputError("expected a multiple of 4 between 4 and 256", field="tile_size", value=tile_size)
+
+
 def default_params(tile_size: int = 16, **changes: object) -> Params:
     """The default :class:`Params` scaled to ``tile_size`` (every px quantity scales with TS/16)."""
+    _check_tile_size(tile_size)
     p = Params()
     if tile_size != 16:
         k = tile_size / 16
@@ -211,7 +307,7 @@ PRESETS: dict[str, Params] = {
 
 def preset(name: str, tile_size: int = 16, **changes: object) -> Params:
     """A named preset (``"low"``, ``"mid"``, ``"high"``) scaled to ``tile_size``, with changes."""
-    if name not in PRESETS:
+    if not isinstance(name, str) or name not in PRESETS:
         raise InputError(f"unknown preset; presets: {', '.join(PRESETS)}", field="preset", value=name)
     base = default_params(tile_size)
     p = PRESETS[name]

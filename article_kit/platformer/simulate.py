@@ -5,10 +5,13 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
+import numpy as np
+
 from article_kit.errors import InputError
 from article_kit.platformer.bitmask import Bitmask, BitmaskSim
 from article_kit.platformer.level import Level, as_level
-from article_kit.platformer.params import Input, Params, as_inputs, default_params, input_text, parse_input_text
+from article_kit.platformer.params import (DT, FPS, Input, Params, as_inputs, default_params, input_text,
+                                          parse_input_text)
 from article_kit.platformer.smooth import SmoothSim
 from article_kit.platformer.tile import TileSim
 from article_kit.platformer.trajectory import Trajectory, build
@@ -17,6 +20,77 @@ from article_kit.platformer.vector import VectorSim
 KINDS = ("tile", "smooth", "bitmask", "vector")
 #: The article's numbering of the four types.
 TYPE_NUMBER = {"tile": 1, "smooth": 2, "bitmask": 3, "vector": 4}
+#: The fastest each type honours, in tiles per frame (x tile size x 60 = px/s; at 16-px tiles 3,840 px/s
+#: for types 2 and 3, 960 px/s for type 4). Types 2 and 3 sweep every pixel of a move, so no speed
+#: tunnels; their bound is the range the no-tunnelling property tests verify. Type 4 cuts a frame into
+#: engine sub-steps of a quarter tile at most (:mod:`.vector`), so its cost grows with speed; one tile
+#: per frame is the bound we verify. Type 1 has no speed parameter: it takes at most one single-tile
+#: step per frame (``tile_step_frames`` >= 1), which cannot tunnel. A design decision: a faster
+#: parameter is an :class:`InputError`, never a silent tunnel.
+TILES_PER_FRAME = {"smooth": 4.0, "bitmask": 4.0, "vector": 1.0}
+#: The speed parameters the limit applies to.
+SPEEDS = ("max_speed", "terminal_speed", "jump_speed", "air_jump_speed", "climb_speed")
+
+
+def speed_limit(kind: str, tile_size: int) -> float | None:
+    """The fastest speed (px/s) type ``kind`` honours on ``tile_size``-px tiles (None: no limit)."""
+    tiles = TILES_PER_FRAME.get(kind)
+    return None if tiles is None else tiles * tile_size * FPS
+
+
+def check_params(kind: str, level: Level, params: Params) -> None:
+    """What :class:`Params` cannot check alone: the type's speed limit (:data:`TILES_PER_FRAME`; an
+    impulse ascent counts its peak rising speed) and type 4's least hitbox (4 x 8 px: room for the
+    feet wheel and the sides)."""
+    limit = speed_limit(kind, level.tile_size)
+    if limit is not None:
+        why = f"movement type {kind!r} honours speeds up to {limit:g} px/s on {level.tile_size}-px tiles"
+        for name in SPEEDS:
+            if getattr(params, name) > limit:
+                raise InputError(why, field=name, value=getattr(params, name))
+        if params.ascent_mode == "impulse":
+            peak = max(params.jump_speed, params.air_jump_speed) + ascent_gain(params)
+            if peak > limit:
+                raise InputError(f"{why}; the impulse ascent would rise at {peak:g} px/s",
+                                 field="ascent_impulse", value=params.ascent_impulse)
+    if kind == "vector" and (params.width < 4 or params.height < 8):
+        raise InputError("movement type 'vector' needs a hitbox of at least 4 x 8 px", field="width",
+                         value=(params.width, params.height))
+
+
+def ascent_gain(p: Params) -> float:
+    """Most rising speed (px/s) an impulse ascent adds to the jump: the sum of its decreasing frames."""
+    return p.ascent_impulse * DT * (p.ascent_frames + 1) / 2
+
+
+def check_spawn(kind: str, level: Level, params: Params, mask: Bitmask | None) -> None:
+    """The character's hitbox at the spawn must lie inside the map and clear of solid tiles (pixels,
+    for type 3's mask); otherwise it would start inside a wall. The error names the spawn's line and
+    column and what it overlaps."""
+    ts = level.tile_size
+    sx, sy = level.spawn
+    if kind == "tile":
+        w, h = params.tile_cols * ts, params.tile_rows * ts
+        x0 = (level.spawn_tile[0] - (params.tile_cols - 1) // 2) * ts
+    else:
+        w, h = params.width, params.height
+        x0 = sx - w // 2
+    x1, y0, y1 = x0 + w, sy - h, sy
+    why = None
+    if x0 < 0 or y0 < 0 or x1 > level.width_px or y1 > level.height_px:
+        why = f"reaches outside the {level.width_px} x {level.height_px} px map"
+    else:
+        solid = mask.solid if mask is not None else level.pixel_masks()[0]
+        hit = np.argwhere(solid[y0:y1, x0:x1])
+        if len(hit):
+            y, x = hit[0] + (y0, x0)
+            why = f"overlaps solid {'pixel' if mask is not None else 'tile'} at x={x}, y={y} px (grid column " \
+                  f"{x // ts + 1}, row {y // ts + 1})"
+    if why:
+        line, col = level.spawn_at
+        raise InputError(f"the {w} x {h} px hitbox of movement type {kind!r} does not fit at the spawn: it {why}",
+                         file=level.source, line=line or None, column=col or None, field="spawn",
+                         value=(sx, sy))
 
 
 def make_sim(kind: str, level: Level, params: Params, mask: Bitmask | None = None) -> object:
@@ -54,8 +128,13 @@ class Run:
         p = default_params(lv.tile_size) if params is None else params
         if not isinstance(p, Params):
             raise InputError("params must be a Params", field="params", value=type(p).__name__)
+        if mask is not None and (kind != "bitmask" or not isinstance(mask, Bitmask)):
+            raise InputError("a mask is a Bitmask, for movement type 'bitmask' only", field="mask",
+                             value=type(mask).__name__)
         if mask is not None and mask.shape != (lv.height_px, lv.width_px):
             raise InputError("the mask must be the level's size in px", field="mask", value=mask.shape)
+        check_params(kind, lv, p)
+        check_spawn(kind, lv, p, mask)
         self.kind, self.level, self.params = kind, lv, p
         self.sim = make_sim(kind, lv, p, mask)
         self.frame = 0

@@ -9,11 +9,21 @@ Each frame (:meth:`SmoothSim.step`):
 3. X is stepped before Y. Each axis sweeps the hitbox's forward edge across the tile rows (or columns)
    it spans, nearest first, and stops at the first obstacle or moving platform (steps 2-5 of the
    article's list).
-4. Slopes: a slope tile blocks sideways only from its taller side; the solid tile joining a slope
-   is ignored while the bottom-centre pixel is on that slope; when falling, a slope under the centre
-   wins over the rest of its row (the character sinks into the flat neighbour); while standing, the
-   feet follow the floor under the centre (the article's "keep the height above the floor" method),
-   so going downhill never bounces.
+4. Slopes collide with the bottom-centre pixel column (the article's method for type 2): in the tile
+   row of the feet the centre stands on the slope's floor line, and a sideways move that would sink
+   it below the line lifts the box onto the slope (or is shortened if the lift hits a ceiling); in
+   the other rows the box spans, a slope tile blocks the centre column like a solid tile; a slope
+   also blocks the box's front edge from its taller side. The solid tile joining a slope is entered
+   while the bottom-centre pixel is on that slope, and the box is lifted onto its top. The floor of
+   the feet row is the higher of the slope under the centre and any solid tile under the box
+   (:meth:`SmoothSim._row_floor`), so landing or walking beside a slope never sinks the box into the
+   flat neighbour; while standing, the feet follow that floor (the article's "keep the height above
+   the floor" method), so going downhill never bounces.
+
+   What "inside" means for this type (the property tests check it): the hitbox never overlaps a
+   solid tile or the outside of the map, and its bottom-centre pixel column never overlaps a slope
+   tile's pixels below the floor line (:meth:`SmoothSim._slope_floor`). The box's other columns may
+   overlap a slope's solid part in the feet row: that is the centre-point rule, a design decision.
 5. One-way platforms (``=`` and ladder tops) block only downwards, and only if the feet were at or
    above their top before the frame's move. Down + jump while standing on them drops through.
 6. Ladders and stairs are separate states with their own rules (see :meth:`SmoothSim._ladder` and
@@ -81,6 +91,8 @@ class SmoothSim:
 
     # -- sweeps (article: steps 2-5 of the per-axis algorithm) -------------------------------------------
     def _sweep_x(self, L: int, B: int, n: int, ignore_row: int) -> int:
+        """Pixels (up to ``n``, signed) the box can move sideways; tiles in ``ignore_row`` that join
+        the slope under the centre (:meth:`_joined_row`) are not walls."""
         ts, K, W = self.ts, self.K, self.W
         r0, r1 = (B - self.H) // ts, (B - 1) // ts
         limit = n
@@ -96,12 +108,13 @@ class SmoothSim:
                             break
                     elif k == SLOPE and c * ts >= front:      # a slope it is already inside is not ahead
                         fl, fr = self.F[r, c]
-                        if fl < fr and B > r * ts + fl:          # its near (left) edge is the taller one
+                        if fl < fr and B > r * ts + fl and not (r == ignore_row and fl == 0):   # taller near edge
                             hit = True
                             break
                 if hit:
                     limit = c * ts - front
                     break
+            limit = self._centre_block(L + W // 2, B, limit)
             for (px, py), pl in zip(self.plats, self.level.platforms):
                 if py < B and py + pl.h > B - self.H and front <= px < front + limit:
                     limit = px - front
@@ -117,16 +130,64 @@ class SmoothSim:
                             break
                     elif k == SLOPE and (c + 1) * ts <= L:
                         fl, fr = self.F[r, c]
-                        if fr < fl and B > r * ts + fr:
+                        if fr < fl and B > r * ts + fr and not (r == ignore_row and fr == 0):
                             hit = True
                             break
                 if hit:
                     limit = (c + 1) * ts - L
                     break
+            limit = self._centre_block(L + W // 2, B, limit)
             for (px, py), pl in zip(self.plats, self.level.platforms):
                 if py < B and py + pl.h > B - self.H and L + limit < px + pl.w <= L:
                     limit = px + pl.w - L
         return limit
+
+    def _centre_block(self, cx: int, B: int, n: int) -> int:
+        """Shorten a sideways move of ``n`` px so the centre column does not enter a slope tile in a
+        row of the box above the feet row (there a slope is as solid as a wall for the centre)."""
+        ts, K = self.ts, self.K
+        if (cx + n) // ts == cx // ts:
+            return n                                   # the centre stays in its tile column
+        rf = (B - 1) // ts
+        rows = range(max((B - self.H) // ts, -1), rf)
+        step = 1 if n > 0 else -1
+        for c in range((cx + step) // ts, (cx + n) // ts + step, step):
+            if c == cx // ts or not -1 <= c <= len(self.rows[0]):
+                continue
+            if any(K[r + 1][c + 1] == SLOPE for r in rows):
+                return c * ts - 1 - cx if n > 0 else (c + 1) * ts - cx
+        return n
+
+    def _row_floor(self, L: int, r: int) -> int | None:
+        """The floor y of tile row ``r`` under the box [L, L+W): the higher of the slope floor under
+        the centre and the top of any solid tile under the box (None if neither)."""
+        ts, row = self.ts, self.K[r + 1]
+        cx = L + self.W // 2
+        cc = cx // ts
+        best = self._slope_floor(r, cc, cx - cc * ts) if row[cc + 1] == SLOPE else None
+        if SOLID in row[L // ts + 1:(L + self.W - 1) // ts + 2]:
+            best = r * ts
+        return best
+
+    def _onto_slope(self, L: int, B: int, m: int, joined: int) -> tuple[int, int]:
+        """(move, lift) for a sideways move of ``m`` px: the lift puts the box on the feet row's floor
+        (:meth:`_row_floor`) when the move sank it below; a lift blocked by a ceiling shortens the move.
+        Only a slope under the centre, or the joined row's solid tiles (:meth:`_joined_row`), can do that."""
+        r = (B - 1) // self.ts
+        if joined != r and self.kind_at((L + m + self.W // 2) // self.ts, r) != SLOPE:
+            return m, 0
+        step = 1 if m > 0 else -1
+        while m:
+            B1 = B
+            r = (B - 1) // self.ts
+            if 0 <= r < len(self.rows):
+                f = self._row_floor(L + m, r)
+                if f is not None and f < B:
+                    B1 = f
+            if B1 == B or self._sweep_up(L + m, B, B1 - B) == B1 - B:
+                return m, B - B1
+            m -= step
+        return 0, 0
 
     def _sweep_down(self, L: int, B: int, n: int, B0: int, drop: bool) -> int:
         """Pixels (up to ``n``) the box [L, L+W) with its feet at B can fall before it lands; ``B0`` is
@@ -143,8 +204,8 @@ class SmoothSim:
                 break
             row = K[r + 1]
             best = None                                # the nearest floor y in this row, at or below B
-            if row[cc + 1] == SLOPE:                   # a slope under the centre wins over its row
-                s = self._slope_floor(r, cc, cx - cc * ts)
+            if row[cc + 1] == SLOPE:                   # a slope under the centre, or a solid tile beside it
+                s = self._row_floor(L, r)
                 if s >= B:
                     best = s
             else:
@@ -241,23 +302,21 @@ class SmoothSim:
         B0 = B
         # X first (needed for slopes), then Y.
         nx = self.ax.request(ctl.vx * DT)
+        side = (ctl.vx > 0) - (ctl.vx < 0)
+        joined = self._joined_row(L, B, side)
         if nx:
-            ignore = -99
-            cx = L + self.W // 2
-            rs = (B - 1) // ts
-            if self.kind_at(cx // ts, rs) == SLOPE:
-                fl, fr = self.F[rs, cx // ts]
-                if (nx < 0 and fl == 0) or (nx > 0 and fr == 0):
-                    ignore = rs
-            mx = self._sweep_x(L, B, nx, ignore)
+            mx, lift = self._onto_slope(L, B, self._sweep_x(L, B, nx, joined), joined)
             self.ax.commit(mx, nx)
             if mx != nx:
                 ctl.vx = 0.0
+            if lift:
+                self.ay.shift(-lift)
+                B = B0 = self.ay.pixel
             L = self.ax.pixel
             if grounded and not ctl.jumped and not drop:
                 self._follow_floor(L, B, abs(nx))
                 B = self.ay.pixel
-        elif ctl.vx and self._sweep_x(L, B, 1 if ctl.vx > 0 else -1, -99) == 0:
+        elif side and self._onto_slope(L, B, self._sweep_x(L, B, side, joined), joined)[0] == 0:
             ctl.vx = 0.0                   # pressing against a wall: no speed builds up below one pixel
             self.ax.stop()
         else:
@@ -284,6 +343,34 @@ class SmoothSim:
             self.ay.stop()
         self.state = "ground" if self.grounded else "air"
 
+    def _joined_row(self, L: int, B: int, side: int) -> int:
+        """The tile row whose joining tiles a move towards ``side`` may enter: the feet row while the
+        bottom-centre pixel is on a slope whose edge on that side is at the tile top, else none (-99).
+        A solid tile there, or a slope whose facing edge is also at the top (a hill's peak), continues
+        the floor instead of being a wall."""
+        if not side:
+            return -99
+        cc = (L + self.W // 2) // self.ts
+        rs = (B - 1) // self.ts
+        if 0 <= rs < len(self.rows) and self.K[rs + 1][cc + 1] == SLOPE:
+            fl, fr = self.F[rs, cc]
+            if (side < 0 and fl == 0) or (side > 0 and fr == 0):
+                return rs
+        return -99
+
+    def _snap_x(self, L: int, B: int, n: int) -> bool:
+        """Shift the box exactly ``n`` px sideways (onto a ladder's or a stair's column), lifted onto a
+        slope under the new centre like a walk (:meth:`_onto_slope`); False, and no move, if blocked."""
+        if not n:
+            return True
+        joined = self._joined_row(L, B, 1 if n > 0 else -1)
+        m, lift = self._onto_slope(L, B, self._sweep_x(L, B, n, joined), joined)
+        if m != n:
+            return False
+        self.ax.shift(n)
+        self.ay.shift(-lift)
+        return True
+
     def _follow_floor(self, L: int, B: int, dx: int) -> None:
         """Keep the feet on the floor under the centre after a horizontal step (slopes up and down)."""
         ts = self.ts
@@ -294,7 +381,7 @@ class SmoothSim:
         for r in range((B - up) // ts, (B + down) // ts + 1):
             k = self.kind_at(cc, r)
             if k == SLOPE:
-                s = self._slope_floor(r, cc, cx - cc * ts)
+                s = self._row_floor(L, r)
             elif k == SOLID and self.kind_at(cc, r - 1) not in (SOLID, SLOPE):
                 s = r * ts
             elif k != EMPTY and self._is_top(cc, r, k) and r * ts >= B:
@@ -369,11 +456,8 @@ class SmoothSim:
         below = grounded and inp.down and B % ts == 0 and self.kind_at(c, B // ts) == LADDER
         if not ((inp.up and overlapping) or (inp.down and (below or (overlapping and not grounded)))):
             return False
-        newL = c * ts + (ts - W) // 2
-        if newL != L:
-            if self._sweep_x(L, B, newL - L, -99) != newL - L:
-                return False
-            self.ax.shift(newL - L)
+        if not self._snap_x(L, B, c * ts + (ts - W) // 2 - L):
+            return False
         self.ax.stop()
         self.ay.stop()
         self.ctl.land()
@@ -414,8 +498,8 @@ class SmoothSim:
             top = r + 1
             while self.kind_at(c, top) != LADDER and top * ts < B:
                 top += 1
-            rise = top * ts - B
-            if self._sweep_up(L, B, rise) == rise:
+            rise = top * ts - B            # > 0: no ladder top above the feet (hanging under a ladder)
+            if rise <= 0 and self._sweep_up(L, B, rise) == rise:
                 self.ay.shift(rise)
                 self.ay.stop()
                 self.state = "ground"
@@ -443,11 +527,8 @@ class SmoothSim:
             if 0 <= r < len(self.rows) and 0 <= c < len(self.rows[0]) and self.rows[r][c] == ch:
                 if abs(cx - corner) > half:
                     continue
-                shift = corner - cx
-                L = self.ax.pixel
-                if shift and self._sweep_x(L, B, shift, -99) != shift:
+                if not self._snap_x(self.ax.pixel, B, corner - cx):
                     return False
-                self.ax.shift(shift)
                 self.ax.stop()
                 self.ay.stop()
                 self.ctl.land()

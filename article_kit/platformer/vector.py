@@ -22,16 +22,26 @@ The :class:`~article_kit.platformer.feel.Controller` sets the speed each frame f
 engine's gravity is off; the controller applies gravity towards the terminal speed, as for types 2
 and 3) and the engine resolves the move. While the player asks to move (or is in the air) the feet's
 friction is switched off, otherwise it would fight the controller's speed; standing, the feet grip.
-On the ground the vertical speed follows the floor's tangent under the centre (a ray cast down gives
-the polygon's normal), so the character neither pushes into a slope nor flies off it going down.
+On the ground the vertical speed puts the wheel on the floor where the frame's move ends (a ray cast
+down at the destination, :meth:`VectorSim._walk_vy`), so the character neither pushes into a slope
+nor flies off it, also where the gradient changes; it falls back to the tangent under the centre.
 
 One-way platforms: a pre-solve callback keeps the contact only if the feet were entirely above the
 platform's top before the frame and the player is not dropping through (down + jump).
 
 A physics engine corrects penetration over the following steps instead of preventing it, and it has no
-continuous collision detection: the bias is set to remove overlap within a step or two, and the
-one-way strips are a quarter tile thick so that a fall at the default terminal speed (8 px per frame)
-cannot pass through them between two steps. ``SUBSTEPS`` engine steps make one frame.
+continuous collision detection, so pymunk alone lets a fast body sink into a wall or pass through a thin
+shape. Two things make the frame continuous (:meth:`VectorSim._advance`): the frame is cut into engine
+sub-steps that each move at most ``MAX_STEP`` of the smallest of the tile and the hitbox (so no step
+can jump over a shape), and a frame that still ends with a character shape more than ``PENETRATION``
+px inside a tile shape (or the frame of walls around the map) is undone and retried with the blocked
+axis zeroed (the article: "zero the speed on the axis that hit something"), the horizontal move first
+kept, then the vertical one, then none.
+
+What "inside" means for this type (the property tests check it): a character shape (torso, sides,
+the feet wheel) overlapping a tile shape by more than the engine's 1 px of slop, or the hitbox leaving
+the map by more than that. The hitbox's bottom corners are not shapes (the feet are a wheel), so on a
+slope they may dip below the ramp's surface: that is the compound object's design.
 """
 from __future__ import annotations
 
@@ -43,11 +53,16 @@ from article_kit.platformer.feel import Controller
 from article_kit.platformer.level import ONEWAY, SLOPE, SOLID, Level
 from article_kit.platformer.params import DT, Input, Params
 
-SUBSTEPS = 1
+#: Largest move of one engine sub-step, as a fraction of min(tile size, hitbox width, hitbox height).
+MAX_STEP = 0.25
+#: Deepest overlap (px) of a character shape with a tile shape that a frame may end with.
+PENETRATION = 0.5
 CHAR, GROUND, ONEWAY_T, PLATFORM = 1, 2, 3, 4
 SENSORS = {"ground": 5, "wall_left": 6, "wall_right": 7}
 FEET_FRICTION, SIDE_FRICTION, GROUND_FRICTION = 1.0, 0.0, 1.0
 SKIN = 0.05
+#: How far (px) the wall sensors reach beyond the sides.
+SENSOR = 2.0
 
 
 def _rectangles(mask: list[list[bool]]) -> list[tuple[int, int, int, int]]:
@@ -121,6 +136,11 @@ def level_shapes(level: Level, body: pymunk.Body) -> list[pymunk.Shape]:
     return shapes
 
 
+def _between(got: float, asked: float) -> float:
+    """``got`` limited to the range between 0 and ``asked``."""
+    return min(max(got, min(0.0, asked)), max(0.0, asked))
+
+
 class VectorSim:
     """A type-4 character in a pymunk space; :meth:`step` advances one 1/60 s frame."""
 
@@ -158,11 +178,15 @@ class VectorSim:
         for s, f in ((torso, SIDE_FRICTION), (feet, FEET_FRICTION), (left, SIDE_FRICTION), (right, SIDE_FRICTION)):
             s.collision_type, s.friction = CHAR, f
             s.filter = pymunk.ShapeFilter(group=1)
-        self.feet = feet
+        self.feet, self.wheel = feet, wheel
+        self.solid_shapes = (torso, feet, left, right)
+        self.max_step = MAX_STEP * min(level.tile_size, W, H)
+        self._deep = 0.0
         self.grip = FEET_FRICTION
         g = pymunk.Poly(body, [(-hw + 2, hh), (hw - 2, hh), (hw - 2, hh + 2), (-hw + 2, hh + 2)])
-        wl = pymunk.Poly(body, [(-hw - 2, -hh + 2), (-hw, -hh + 2), (-hw, hh - fh), (-hw - 2, hh - fh)])
-        wr = pymunk.Poly(body, [(hw, -hh + 2), (hw + 2, -hh + 2), (hw + 2, hh - fh), (hw, hh - fh)])
+        sr = SENSOR
+        wl = pymunk.Poly(body, [(-hw - sr, -hh + 2), (-hw, -hh + 2), (-hw, hh - fh), (-hw - sr, hh - fh)])
+        wr = pymunk.Poly(body, [(hw, -hh + 2), (hw + sr, -hh + 2), (hw + sr, hh - fh), (hw, hh - fh)])
         for s, name in ((g, "ground"), (wl, "wall_left"), (wr, "wall_right")):
             s.sensor, s.collision_type = True, SENSORS[name]
             s.filter = pymunk.ShapeFilter(group=1)
@@ -256,20 +280,72 @@ class VectorSim:
             b.velocity = ((x1 - b.position.x) / DT, (y1 - b.position.y) / DT)
         vy = ctl.vy
         self.walking = grounded and not ctl.jumped and vy >= 0
+        vx = self._reach_x(ctl.vx) if ctl.vx else 0.0
         if self.walking:
-            # walk along the floor's tangent (no pushing in, no flying off) and close any gap
-            vy = ctl.vx * self.slope + self.gap / DT
+            vy = self._walk_vy(vx)
         elif abs(vy) * DT > 1.0:
             vy = self._reach_y(vy)
-        vx = self._reach_x(ctl.vx) if ctl.vx else 0.0
-        body.velocity = (vx, vy)
         self.feet_before = self.pos[1] + self.H / 2
-        for _ in range(SUBSTEPS):
-            self.space.step(DT / SUBSTEPS)
+        self._advance(vx, vy)
         for b, pl in self.plats:
             b.position = pl.position(self.frame)
             b.velocity = (0.0, 0.0)
         self._sense()
+
+    def _advance(self, vx: float, vy: float) -> None:
+        """Run the frame's engine sub-steps at speed (vx, vy); if the frame ends inside a tile shape,
+        undo it and retry with (vx, 0), (0, vy), then (0, 0); if even standing still ends inside (the
+        engine's position correction pushing a wedged body into another shape), the body stays where
+        the frame started. The engine may slow or stop the speed it was given but not reverse or raise
+        it: its contact solver warm-starts from the last frame's impulses, which would otherwise kick a
+        character that stopped against a wall back off it."""
+        start = self.body.position
+        for k, v in enumerate(dict.fromkeys(((vx, vy), (vx, 0.0), (0.0, vy), (0.0, 0.0)))):
+            if k:
+                self.body.position = start
+            self.body.velocity = v
+            n = max(1, math.ceil(max(abs(v[0]), abs(v[1])) * DT / self.max_step))
+            for _ in range(n):
+                self.space.step(DT / n)
+            if self._penetration() <= PENETRATION:
+                got = self.body.velocity
+                self.body.velocity = (_between(got.x, v[0]), _between(got.y, v[1]))
+                return
+        self.body.position, self.body.velocity = start, (0.0, 0.0)   # wedged: the frame is undone
+        self.space.reindex_shapes_for_body(self.body)
+
+    def _penetration(self) -> float:
+        """Deepest overlap (px) of a character shape with a static tile shape (one-way strips aside),
+        read from the contacts of the last engine step (Chipmunk finds them at the step's new positions)."""
+        self._deep = 0.0
+        self.body.each_arbiter(self._deepest)
+        return self._deep
+
+    def _deepest(self, arb: pymunk.Arbiter) -> None:
+        a, b = arb.shapes
+        other = b if a.body is self.body else a
+        if other.body is self.space.static_body and other.collision_type == GROUND and not (a.sensor or b.sensor):
+            for pt in arb.contact_point_set.points:
+                self._deep = max(self._deep, -pt.distance)
+
+    def _walk_vy(self, vx: float) -> float:
+        """Walking: the vertical speed that puts the wheel on the floor where this frame's move ends
+        (a ray down at the destination, from a walkable climb above the feet to as far below), so the
+        character neither pushes into a ramp nor flies off it, also where the gradient changes under
+        it. Without a floor there (a ledge, a wall ahead) it follows the tangent under the centre."""
+        dx = vx * DT
+        if not dx:
+            return self.gap / DT
+        x, y = self.pos
+        feet = y + self.H / 2
+        reach = abs(dx) * 0.5 + 1.0                 # the steepest ramp, 2:1, plus a pixel
+        hit = self.space.segment_query_first((x + dx, feet - reach), (x + dx, feet + reach + self.gap), 0.0,
+                                             self.ray_filter)
+        if hit is None or hit.normal.y > -0.3:
+            return vx * self.slope + self.gap / DT
+        g = hit.normal.x / hit.normal.y
+        lift = self.wheel * (math.sqrt(1.0 + g * g) - 1.0)    # a wheel on a ramp stands above its centre line
+        return (hit.point.y - lift - feet) / DT
 
     def _reach_y(self, vy: float) -> float:
         """Moving more than a pixel vertically this frame: cast three rays (both sides and the centre)
@@ -292,14 +368,16 @@ class VectorSim:
         return sgn * best / DT if best < reach else vy
 
     def _reach_x(self, vx: float) -> float:
-        """Moving towards a wall that the side sensor touches: cast rays from that side (head, middle,
-        knees) and shorten the move to end at the wall, so the engine never pushes the box into it
-        (the article: zero the speed on the axis that hit something)."""
+        """Moving sideways: cast rays from the leading side (head, middle, knees) and shorten the move
+        to end at a wall they meet, so the engine does not push the box into it (the article: zero
+        the speed on the axis that hit something). A move within the side sensor's reach that the
+        sensor sees no wall in needs no rays."""
         sgn = 1.0 if vx > 0 else -1.0
-        if not any(s.collision_type != ONEWAY_T for s in self.touching["wall_right" if vx > 0 else "wall_left"]):
-            return vx
         x, y = self.pos
         hw, reach = self.W / 2, abs(vx) * DT
+        if reach <= SENSOR and not any(s.collision_type != ONEWAY_T
+                                       for s in self.touching["wall_right" if vx > 0 else "wall_left"]):
+            return vx                      # the side sensor sees every wall this move could reach
         best = reach
         q = self.space.segment_query_first
         for yy in (y - self.H / 2 + 2, y, y + self.H / 2 - self.fh):
