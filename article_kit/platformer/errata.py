@@ -56,6 +56,11 @@ ERRATA: list[tuple[str, str, str, str, str]] = [
     ("design choice", "Downhill in a bitmask", "let gravity pull the character down slopes", "At walking speed "
      "that is a string of tiny falls; a grounded character follows the floor down by up to 3 px.",
      "test_slope_up_and_down_stays_on_the_ground"),
+    ("design choice", "Feet beside a ramp", "the slope under the centre wins over its row, the character "
+     "\"sinking\" into the solid tile next to it", "No frame ends with the box inside a solid tile: the floor "
+     "of the feet's row is the higher of the ramp under the centre and any solid tile under the box, and a step "
+     "that would sink the centre below a ramp lifts the box onto it.",
+     "test_smooth_stays_out_of_the_solid_beside_the_ramp_top; SmoothSim._row_floor"),
     ("design choice", "Tapered feet", "body polygons \"tapered to avoid getting caught\"", "A flat foot as wide "
      "as the hitbox still catches a polygon vertex at the top of a ramp; the feet are a wheel no wider than the "
      "hitbox and each straight ramp is one polygon.", "test_platformer_vector"),

@@ -79,7 +79,7 @@ def test_errata_table_groups_by_kind_and_marks_the_wrong_words():
     from article_kit.platformer.errata import ERRATA, KINDS, errata_table
 
     t = errata_table()
-    assert len(t.rows) == len(ERRATA) == 13
+    assert len(t.rows) == len(ERRATA) == 14
     kinds = [r[0] for r in t.rows]
     assert kinds == sorted(kinds, key=KINDS.index)
     assert t.marked == {(i, 2) for i, k in enumerate(kinds) if k in ("misprint", "bug in a listing")}
