@@ -2,10 +2,12 @@
 from __future__ import annotations
 
 import argparse
+import importlib
 import sys
 from pathlib import Path
 
 from article_kit import ARTICLES, export, files, paths
+from article_kit.cli import Parser
 from article_kit.errors import InputError
 
 DESCRIPTION = """\
@@ -26,11 +28,10 @@ commands:
                `python -m article_kit play GAME --help` lists its options
 """
 
-#: The games of ``play``: name -> (module, the arguments of its ``_parser``); the module has
-#: ``main(argv) -> int`` and ``_parser(*args) -> ArgumentParser``, its option parser.
-GAMES = {"connect4": ("article_kit.mcts.match", ("connect4",)),
-         "tictactoe": ("article_kit.mcts.match", ("tictactoe",)),
-         "platformer": ("article_kit.platformer.play", ())}
+#: The games of ``play``: name -> module with ``main(argv) -> int`` (``argv[0]`` the game's name),
+#: whose options are parsed by a :class:`~article_kit.cli.Parser`.
+GAMES = {"connect4": "article_kit.mcts.match", "tictactoe": "article_kit.mcts.match",
+         "platformer": "article_kit.platformer.play"}
 
 
 def _table(rows: list[export.Written]) -> str:
@@ -46,29 +47,14 @@ def _table(rows: list[export.Written]) -> str:
     return "\n".join(lines)
 
 
-class Parser(argparse.ArgumentParser):
-    """An argument parser whose errors are one line on stderr (``prog: error: ...``) and exit status 2."""
-
-    def error(self, message: str) -> None:  # type: ignore[override]
-        self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
-
-
 def play(argv: list[str]) -> int:
-    """``play GAME [options]``: check the options with the game's own parser, its errors made one line
-    (:class:`Parser`), then hand them to the game's command line, which parses them again, cleanly."""
-    import importlib
-
+    """``play GAME [options]``: hand the options to the game's own command line (a :class:`~article_kit.cli.Parser`)."""
     if not argv or argv[0] not in GAMES:
         got = repr(argv[0]) if argv else "nothing"
         print(f"python -m article_kit play: error: argument GAME: say which game: {', '.join(GAMES)} "
               f"(got {got})", file=sys.stderr)
         return 2
-    name, parser_args = GAMES[argv[0]]
-    module = importlib.import_module(name)
-    options = module._parser(*parser_args)
-    options.error = Parser.error.__get__(options)  # type: ignore[method-assign]
-    options.parse_args(argv[1:])
-    return module.main(argv)
+    return importlib.import_module(GAMES[argv[0]]).main(argv)
 
 
 def _parser() -> Parser:

@@ -8,12 +8,12 @@ what the solver proved.
 """
 from __future__ import annotations
 
-import argparse
 import sys
 from collections.abc import Hashable
 from dataclasses import dataclass
 from typing import IO, Any
 
+from article_kit.cli import Parser
 from article_kit.errors import InputError
 from article_kit.mcts.board import TIE
 from article_kit.mcts.connect_four import WIDTH, ConnectFour
@@ -147,17 +147,18 @@ def stats_text(move: BotMove, game: str) -> str:
     return "\n".join(lines)
 
 
-def _parser(game: str) -> argparse.ArgumentParser:
+def parser(game: str) -> Parser:
+    """The options of ``python -m article_kit play connect4|tictactoe`` (errors: one line, exit status 2)."""
     default = GAMES[game][1]
-    parser = argparse.ArgumentParser(prog=f"python -m article_kit play {game}",
-                                     description=f"Play {'Connect Four' if game == 'connect4' else 'tic-tac-toe'} "
-                                                 "against the UCT search in the terminal.")
-    parser.add_argument("--playouts", type=int, default=default, help=f"bot's playouts per move (default {default})")
-    parser.add_argument("--C", type=float, default=1.4, help="UCB1 exploration constant (default 1.4)")
-    parser.add_argument("--no-solver", action="store_true", help="switch the MCTS-solver off")
-    parser.add_argument("--bot-first", action="store_true", help="the bot plays X and moves first")
-    parser.add_argument("--seed", type=int, default=0, help="the bot's random seed (default 0)")
-    return parser
+    ap = Parser(prog=f"python -m article_kit play {game}",
+                description=f"Play {'Connect Four' if game == 'connect4' else 'tic-tac-toe'} "
+                            "against the UCT search in the terminal.")
+    ap.add_argument("--playouts", type=int, default=default, help=f"bot's playouts per move (default {default})")
+    ap.add_argument("--C", type=float, default=1.4, help="UCB1 exploration constant (default 1.4)")
+    ap.add_argument("--no-solver", action="store_true", help="switch the MCTS-solver off")
+    ap.add_argument("--bot-first", action="store_true", help="the bot plays X and moves first")
+    ap.add_argument("--seed", type=int, default=0, help="the bot's random seed (default 0)")
+    return ap
 
 
 def main(argv: list[str], stdin: IO[str] | None = None, stdout: IO[str] | None = None) -> int:
@@ -169,7 +170,7 @@ def main(argv: list[str], stdin: IO[str] | None = None, stdout: IO[str] | None =
               file=sys.stderr)
         return 2
     game = argv[0]
-    args = _parser(game).parse_args(argv[1:])
+    args = parser(game).parse_args(argv[1:])
     try:
         match = Match(game, playouts=args.playouts, human=2 if args.bot_first else 1, C=args.C,
                       solver=not args.no_solver, seed=args.seed)

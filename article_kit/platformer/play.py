@@ -19,7 +19,6 @@ compare the window surface with the simulation (:meth:`Game.hitbox_on_screen`).
 """
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 from dataclasses import dataclass
@@ -28,6 +27,7 @@ from typing import Any
 
 import numpy as np
 
+from article_kit.cli import Parser
 from article_kit.errors import InputError
 from article_kit.paths import DATA
 from article_kit.platformer.level import LADDER, STAIR, Level, as_level
@@ -293,11 +293,12 @@ def frames_per_second(game: Game, surface: Any, frames: int = 600) -> float:
     return frames / (time.perf_counter() - start)
 
 
-def _parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="python -m article_kit play platformer",
-                                 description="Play the platformer of notebook 02 in a window (pygame-ce). "
-                                             "Keys: arrows/WASD move, Space/Z/K jump, 1-4 or Tab movement "
-                                             "type, P feel preset, R restart, F5 save the session, Esc quit.")
+def parser() -> Parser:
+    """The options of ``python -m article_kit play platformer`` (errors: one line, exit status 2)."""
+    ap = Parser(prog="python -m article_kit play platformer",
+                description="Play the platformer of notebook 02 in a window (pygame-ce). "
+                            "Keys: arrows/WASD move, Space/Z/K jump, 1-4 or Tab movement "
+                            "type, P feel preset, R restart, F5 save the session, Esc quit.")
     ap.add_argument("--kind", choices=KINDS, default="smooth", help="movement type (default: smooth)")
     ap.add_argument("--level", default="demo", metavar="NAME",
                     help="a level in data/levels (demo, features, slopes) or a level file (default: demo)")
@@ -314,7 +315,7 @@ def _parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str]) -> int:
     """Entry point of ``python -m article_kit play platformer``; ``argv[0]`` is ``"platformer"``."""
-    args = _parser().parse_args(argv[1:])
+    args = parser().parse_args(argv[1:])
     try:
         if args.replay:
             session = load_session(args.replay)
