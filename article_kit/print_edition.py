@@ -161,11 +161,24 @@ def html_tables(html: str) -> list[Table]:
     return [t for t in parser.tables if t.rows or t.header]
 
 
+#: An identifier long enough to overflow a narrow table column: 20 or more word characters with an underscore.
+_IDENTIFIER = re.compile(r"(?=\w*_)\w{20,}")
+
+
+def breakable(text: str) -> str:
+    """``text`` with a break opportunity (U+200B, zero width) after every underscore of a long identifier,
+    so that a test or function name wraps in a narrow table column instead of running off the page.
+
+    The cost, a design decision: the PDF's text layer has those zero-width spaces inside such names.
+    """
+    return _IDENTIFIER.sub(lambda m: m.group().replace("_", "_\u200b"), text)
+
+
 def table_typst(t: Table) -> str:
-    """A :class:`Table` as a call of the template's ``aktable``."""
+    """A :class:`Table` as a call of the template's ``aktable`` (identifiers made :func:`breakable`)."""
     ncols = max([len(t.header)] + [len(r) for r in t.rows])
     header = (t.header + [""] * ncols)[:ncols] if t.header else [""] * ncols
-    rows = [tarray([tstr(c) for c in (r + [""] * ncols)[:ncols]]) for r in t.rows]
+    rows = [tarray([tstr(breakable(c)) for c in (r + [""] * ncols)[:ncols]]) for r in t.rows]
     marked = tarray([f"({i}, {j})" for i, j in sorted(t.marked)])
     args = [f"columns: {ncols}", f"header: {tarray([tstr(h) for h in header])}", f"rows: {tarray(rows)}",
             f"marked: {marked}"]

@@ -110,6 +110,26 @@ def test_no_raw_tex_or_markdown_in_the_text(book):
     assert not re.findall(r"\$[^$\n]*[\\^_{}][^$\n]*\$", prose)  # TeX math left between dollars
 
 
+#: The template's side margins (print/book.typ: 0.8 in) and the slack a glyph's box may take past them.
+MARGIN_X, SLACK = 0.8 * 72, 6.0
+
+
+def test_no_text_runs_past_the_side_margins(book):
+    # long identifiers in narrow table columns used to run off the page (test names in the errata)
+    with pymupdf.open(book / "print" / "article_kit.pdf") as doc:
+        width = doc[0].rect.width
+        over = [(page.number + 1, span["text"]) for page in doc
+                for block in page.get_text("dict")["blocks"] for line in block.get("lines", ())
+                for span in line["spans"] if span["text"].strip()
+                and not MARGIN_X - SLACK <= span["bbox"][0] <= span["bbox"][2] <= width - MARGIN_X + SLACK]
+    assert not over, over[:10]
+
+
+def test_breakable_lets_identifiers_wrap_and_leaves_words_alone():
+    assert print_edition.breakable("see test_a_long_identifier and x_y") == "see test_\u200ba_\u200blong_\u200bidentifier and x_y"
+    assert print_edition.breakable("no identifiers here, 0.25 pt") == "no identifiers here, 0.25 pt"
+
+
 def test_each_chapter_has_its_errata_as_a_table(book):
     for a in ARTICLES:
         source = (book / "print" / "src" / f"{a}.typ").read_text()
