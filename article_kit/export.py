@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import importlib
 import importlib.util
+import logging
 import os
 import re
 from collections.abc import Callable
@@ -32,6 +33,10 @@ from matplotlib.figure import Figure
 from article_kit import ARTICLES, paths, style
 from article_kit.errors import InputError
 from article_kit.files import atomic_write, prepare, writing_into
+
+# Subsetting a font whose 'head' table has near-zero timestamps (matplotlib's cmsy10 math font) makes
+# fontTools warn on every PDF that uses it; the timestamps do not reach our files (no dates in them).
+logging.getLogger("fontTools.ttLib.tables._h_e_a_d").setLevel(logging.ERROR)
 
 FORMATS = ("pdf", "svg", "png")
 PNG_DPI = 300
