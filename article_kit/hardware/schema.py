@@ -309,10 +309,8 @@ class Locator:
         c = self.s[self.i]
         if c in "\"'":
             self._string()
-        elif c == "[":
-            self._array(path)
-        elif c == "{":
-            self._inline(path)
+        elif c in "[{":
+            self._items(path, "]" if c == "[" else "}")
         else:
             self.i = _SCALAR.match(self.s, self.i).end()
 
@@ -333,34 +331,26 @@ class Locator:
             self.i = end
             return self.s[start:end]
 
-    def _array(self, path: Path_) -> None:
+    def _items(self, path: Path_, close: str) -> None:
+        """Skip an array (``close`` is ``]``: each item marked at ``path + (index,)``) or an inline
+        table (``close`` is ``}``: each key marked under ``path``), from its opening bracket."""
         self.i += 1
         n = 0
         while True:
             self._skip(newlines=True)
             c = self.s[self.i]
-            if c == "]":
+            if c == close:
                 self.i += 1
                 return
             if c == ",":
                 self.i += 1
                 continue
-            self._mark(path + (n,), self.i)
-            self._value(path + (n,))
-            n += 1
-
-    def _inline(self, path: Path_) -> None:
-        self.i += 1
-        while True:
-            self._skip(newlines=True)
-            c = self.s[self.i]
-            if c == "}":
-                self.i += 1
-                return
-            if c == ",":
-                self.i += 1
-                continue
-            self._pair(path)
+            if close == "]":
+                self._mark(path + (n,), self.i)
+                self._value(path + (n,))
+                n += 1
+            else:
+                self._pair(path)
 
 
 # ----------------------------------------------------------------------------- the schema's parts
